@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.25)
+project(rbhd VERSION 0.1.0 LANGUAGES CXX)
+
+# rbhd — a verified reference implementation of rigid-body hybrid dynamics with plastic impact.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(RBHD_WERROR "Treat warnings in project code as errors (CI)" ON)
+option(RBHD_CHECKED "Keep RBHD_ASSERT invariants on in optimised builds (the tests use this)" ON)
+option(RBHD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RBHD_TESTS "Build the tests" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+
+# Warnings: project code only. Third-party headers (Eigen, Boost, RapidCheck, GoogleTest) come in as
+# SYSTEM headers, so their own warnings are silent. The exception list, for warnings GCC 12 raises in
+# third-party code after inlining it into ours (where SYSTEM does not apply):
+#   -Wno-maybe-uninitialized  false positives inside Boost.Multiprecision's cpp_int limb storage at -O2.
+set(RBHD_WARNINGS -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
+if(RBHD_WERROR)
+  list(APPEND RBHD_WARNINGS -Werror)
+endif()
+if(RBHD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_library(rbhd
+  src/constraints.cpp
+  src/contact.cpp
+  src/scalar.cpp
+  src/transitions.cpp
+  src/instantiate_double.cpp
+  src/instantiate_mp50.cpp
+  src/instantiate_mp100.cpp
+  src/instantiate_rational.cpp)
+add_library(rbhd::rbhd ALIAS rbhd)
+target_include_directories(rbhd PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(rbhd PUBLIC Eigen3::Eigen Boost::headers)
+target_compile_options(rbhd PRIVATE ${RBHD_WARNINGS})
+if(RBHD_CHECKED)
+  target_compile_definitions(rbhd PUBLIC RBHD_CHECKED)
+endif()
+
+# The chapter walkthrough (README's main command).
+add_executable(chapter_walkthrough examples/01_chapter_walkthrough.cpp)
+target_link_libraries(chapter_walkthrough PRIVATE rbhd)
+target_compile_options(chapter_walkthrough PRIVATE ${RBHD_WARNINGS})
+
+# Installation and the CMake package: find_package(rbhd) on an installed tree.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS rbhd EXPORT rbhdTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT rbhdTargets NAMESPACE rbhd:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rbhd)
+configure_package_config_file(cmake/rbhdConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rbhdConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rbhd)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rbhdConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rbhdConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/rbhdConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rbhd)
+
+if(RBHD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

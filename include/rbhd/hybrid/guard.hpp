@@ -1,0 +1,59 @@
+// rbhd — guards G_{I,J} (chapter eq. 5) and the outlet G_I (eq. 8), as MATH.md §5 defines them.
+//
+// At a state of D_I the guard answers with the whole admissible set: every candidate (J, s) of the
+// scope — J ⊆ I_IV (impact) or J ⊆ I_FA (otherwise), α(J) ⊆ J, a slip sign for each tangential row
+// of the scope∖J whose normal is in J — such that SOME solution of its equations meets its
+// inequalities:
+//   impulsive:      U_J(P̂_J) ≥ 0,  A_k qd⁺ > 0 (normal k ∈ I_IV∖J),  s_i A_i qd⁺ > 0;
+//   non-impulsive:  U_J(λ_J) ⪰ 0,  A_k q̈ + Ȧ_k qd ≻ 0 (normal k ∈ I_FA∖J),  s_i (A_i q̈ + Ȧ_i qd) ≻ 0.
+// With a unique solution this is the formula test; otherwise one exact LP (rbhd/solve/lp.hpp).
+// Frictionless, the set has exactly one element (proofs/frictionless_unique.md); with friction it
+// can be empty or have several (Painlevé), which is an answer, not an error.
+#pragma once
+
+#include "rbhd/hybrid/contact.hpp"
+#include "rbhd/hybrid/domain.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace rbhd {
+
+template <class S> struct Candidate {
+  Mode mode;                  ///< J
+  Slip slip;                  ///< s_i of every sliding row of J
+  Vec<S> force;               ///< a witness P̂_J (impulsive) or λ_J (non-impulsive), J's order
+  Vec<S> motion;              ///< qd⁺ (impulsive) or q̈ (non-impulsive) at the witness
+  bool motion_unique = true;
+  bool force_unique = true;
+  std::optional<S> margin;    ///< smallest value of the candidate's inequalities at the witness
+};
+
+template <class S> struct GuardResult {
+  Mode mode;                  ///< I
+  Case kind;                  ///< impulsive iff a new impact (eq. 5)
+  Mode touching;              ///< T
+  Mode scope;                 ///< I_IV or I_FA
+  std::vector<Candidate<S>> admissible;
+  bool stays = false;         ///< I itself is admissible
+  std::vector<Mode> next;     ///< admissible modes ≠ I, each once: the J with this state in G_{I,J}
+  bool outlet = false;        ///< the state is in G_I (eq. 8)
+  int trend_order = 0;        ///< derivatives examined by ⪰ / ≻ (0: the quantities are constant)
+};
+
+/// The guard at a state of D_I. Errors: not_a_mode, state_not_in_domain, not_supported (a model whose
+/// trending quantities vary along the flow: their Taylor jets are not implemented yet).
+template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I);
+
+/// The outlet (8): some normal trending negative (an impact, or a touching normal at zero velocity
+/// accelerating inward under the flow of I), or U_i(λ_i) ≺ 0 for some i ∈ I — read for a set of
+/// forces as "no force of I's flow meets U_I ⪰ 0 without a touching normal trending inward".
+template <class S> bool outlet(const Snapshot<S>& x, Mode I);
+
+template <Model Mdl>
+GuardResult<typename Mdl::Scalar> guard(const Mdl& m, Mode I, const State<typename Mdl::Scalar>& x,
+                                        const Input<typename Mdl::Scalar>& in = {}) {
+  return guard(snapshot(m, x, in), I);
+}
+
+}  // namespace rbhd

@@ -1,0 +1,48 @@
+// rbhd — the modes 𝒥 (chapter eq. 1) and the transitions Γ (eq. 2).
+#pragma once
+
+#include "rbhd/model/polyhedral.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace rbhd {
+
+template <class S> struct ModeWitness {
+  Mode mode;
+  Vec<S> q;  ///< a configuration with a_{I_n}(q) = 0 and a_{K_n}(q) ≥ 0
+};
+
+template <class S> struct ModeSet {
+  std::vector<ModeWitness<S>> modes;  ///< by size, then lexicographically by indices (the chapter's order)
+  bool exact = false;                 ///< decided in exact arithmetic
+  std::optional<std::size_t> find(Mode I) const {
+    for (std::size_t i = 0; i < modes.size(); ++i)
+      if (modes[i].mode == I) return i;
+    return std::nullopt;
+  }
+  bool contains(Mode I) const { return find(I).has_value(); }
+  std::vector<Mode> list() const {
+    std::vector<Mode> r;
+    for (const auto& m : modes) r.push_back(m.mode);
+    return r;
+  }
+};
+
+/// 𝒥 = {I ⊆ K : α(I) ⊆ I, ∃q: a_{I_n}(q) = 0, a_{K_n}(q) ≥ 0} (eq. 1). For affine gaps each normal set
+/// is one LP (rbhd/solve/lp.hpp): exact in rational, with a witness q per mode. Supersets of an
+/// infeasible normal set are skipped (they are infeasible too).
+template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m);
+
+struct Transition {
+  Mode from, to;
+  friend bool operator==(const Transition&, const Transition&) = default;
+};
+
+/// Γ = {(I, J) ∈ 𝒥² : I ≠ J, I ∪ J ∈ 𝒥} (eq. 2), ordered by I then J in 𝒥's order.
+std::vector<Transition> transitions(const std::vector<Mode>& modes);
+
+/// The chapter's order of modes: by size, then lexicographically by constraint indices.
+bool chapter_order(Mode a, Mode b);
+
+}  // namespace rbhd

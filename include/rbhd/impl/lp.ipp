@@ -1,0 +1,171 @@
+#pragma once
+
+#include "rbhd/core/error.hpp"
+#include "rbhd/solve/lp.hpp"
+
+namespace rbhd {
+
+template <class S> void LinearSystem<S>::add(Row kind, const Vec<S>& a, const S& c) {
+  RBHD_DEMAND(a.size() == n_);
+  rows_.push_back({kind, a, c});
+}
+
+namespace detail {
+
+/// Dense simplex tableau in standard form: minimise c·y subject to A y = b, y ≥ 0, b ≥ 0.
+/// Row m of `T` holds the reduced costs, column `cols` the right-hand side.
+template <class S> class Tableau {
+ public:
+  Tableau(Mat<S> T, std::vector<Eigen::Index> basis, S scale)
+      : T_(std::move(T)), basis_(std::move(basis)), scale_(scale) {}
+
+  /// Sets the objective row from costs c (size cols), expressed in the current basis.
+  void set_objective(const Vec<S>& c) {
+    const Eigen::Index m = rows(), nc = cols();
+    for (Eigen::Index j = 0; j < nc; ++j) T_(m, j) = c[j];
+    T_(m, nc) = S(0);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const S cb = c[basis_[i]];
+      if (cb != S(0)) T_.row(m) -= cb * T_.row(i);
+    }
+  }
+
+  /// Runs the simplex method with Bland's rule over columns j < allowed. Returns false if unbounded.
+  bool optimise(Eigen::Index allowed) {
+    const Eigen::Index m = rows(), nc = cols();
+    for (;;) {
+      Eigen::Index enter = -1;
+      for (Eigen::Index j = 0; j < allowed; ++j)
+        if (T_(m, j) < -Tolerance<S>::absolute(scale_)) {
+          enter = j;
+          break;
+        }
+      if (enter < 0) return true;
+      Eigen::Index leave = -1;
+      S best(0);
+      for (Eigen::Index i = 0; i < m; ++i) {
+        if (!(T_(i, enter) > Tolerance<S>::absolute(scale_))) continue;
+        const S ratio = T_(i, nc) / T_(i, enter);
+        if (leave < 0 || ratio < best || (ratio == best && basis_[i] < basis_[leave])) {
+          leave = i;
+          best = ratio;
+        }
+      }
+      if (leave < 0) return false;
+      pivot(leave, enter);
+    }
+  }
+
+  void pivot(Eigen::Index r, Eigen::Index c) {
+    T_.row(r) /= T_(r, c);
+    for (Eigen::Index i = 0; i <= rows(); ++i)
+      if (i != r && T_(i, c) != S(0)) {
+        const S f = T_(i, c);
+        T_.row(i) -= f * T_.row(r);
+        T_(i, c) = S(0);
+      }
+    basis_[r] = c;
+  }
+
+  Eigen::Index rows() const { return T_.rows() - 1; }
+  Eigen::Index cols() const { return T_.cols() - 1; }
+  S objective_value() const { return -T_(rows(), cols()); }
+  const S& at(Eigen::Index i, Eigen::Index j) const { return T_(i, j); }
+  Eigen::Index basic(Eigen::Index i) const { return basis_[i]; }
+  const S& scale() const { return scale_; }
+
+  /// Value of every column in the current basic solution.
+  Vec<S> solution() const {
+    Vec<S> y = Vec<S>::Zero(cols());
+    for (Eigen::Index i = 0; i < rows(); ++i) y[basis_[i]] = T_(i, cols());
+    return y;
+  }
+
+ private:
+  Mat<S> T_;
+  std::vector<Eigen::Index> basis_;
+  S scale_;
+};
+
+}  // namespace detail
+
+template <class S> std::optional<Feasible<S>> LinearSystem<S>::solve() const {
+  // Columns: x⁺ (n) | x⁻ (n) | one surplus per ge/gt row | t, w (if strict rows) | artificials.
+  Eigen::Index n_ineq = 0, n_strict = 0;
+  for (const auto& r : rows_) {
+    n_ineq += r.kind != Row::eq;
+    n_strict += r.kind == Row::gt;
+  }
+  const bool strict = n_strict > 0;
+  const Eigen::Index m = static_cast<Eigen::Index>(rows_.size()) + (strict ? 1 : 0);
+  const Eigen::Index t_col = 2 * n_ + n_ineq, w_col = t_col + 1;
+  const Eigen::Index real_cols = 2 * n_ + n_ineq + (strict ? 2 : 0);
+  const Eigen::Index nc = real_cols + m;
+  Mat<S> T = Mat<S>::Zero(m + 1, nc + 1);
+  S scale(1);
+  if constexpr (!ScalarTraits<S>::is_exact) {
+    scale = S(0);
+    for (const auto& r : rows_) {
+      for (Eigen::Index j = 0; j < n_; ++j) scale = std::max<S>(scale, abs_value(S(r.a[j])));
+      scale = std::max<S>(scale, abs_value(r.c));
+    }
+    if (scale == S(0)) scale = S(1);
+  }
+  Eigen::Index surplus = 2 * n_;
+  for (std::size_t k = 0; k < rows_.size(); ++k) {
+    const auto& r = rows_[k];
+    const auto i = static_cast<Eigen::Index>(k);
+    T.block(i, 0, 1, n_) = r.a.transpose();
+    T.block(i, n_, 1, n_) = -r.a.transpose();
+    if (r.kind != Row::eq) T(i, surplus++) = S(-1);
+    if (r.kind == Row::gt) T(i, t_col) = S(-1);
+    T(i, nc) = -r.c;
+  }
+  if (strict) {  // t + w = 1
+    T(m - 1, t_col) = S(1);
+    T(m - 1, w_col) = S(1);
+    T(m - 1, nc) = S(1);
+  }
+  std::vector<Eigen::Index> basis(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    if (T(i, nc) < S(0)) T.row(i) = -T.row(i);
+    T(i, real_cols + i) = S(1);
+    basis[i] = real_cols + i;
+  }
+  detail::Tableau<S> tab(std::move(T), std::move(basis), scale);
+
+  // Phase 1: minimise the sum of artificials.
+  Vec<S> cost = Vec<S>::Zero(nc);
+  for (Eigen::Index j = real_cols; j < nc; ++j) cost[j] = S(1);
+  tab.set_objective(cost);
+  RBHD_DEMAND(tab.optimise(nc));
+  if (!Tolerance<S>::is_zero(tab.objective_value(), scale)) return std::nullopt;
+  // Drive artificials out of the basis where a real column can replace them.
+  for (Eigen::Index i = 0; i < tab.rows(); ++i) {
+    if (tab.basic(i) < real_cols) continue;
+    for (Eigen::Index j = 0; j < real_cols; ++j)
+      if (!Tolerance<S>::is_zero(tab.at(i, j), scale)) {
+        tab.pivot(i, j);
+        break;
+      }
+  }
+  // Phase 2: maximise t over real columns only (artificials left basic sit in redundant rows at 0).
+  if (strict) {
+    cost = Vec<S>::Zero(nc);
+    cost[t_col] = S(-1);
+    tab.set_objective(cost);
+    RBHD_DEMAND(tab.optimise(real_cols));  // bounded: t ≤ 1
+  }
+  const Vec<S> y = tab.solution();
+  Feasible<S> f{y.head(n_) - y.segment(n_, n_), strict ? S(y[t_col]) : S(1)};
+  if (strict && !(f.slack > Tolerance<S>::absolute(scale))) return std::nullopt;
+  if constexpr (ScalarTraits<S>::is_exact) {  // the witness meets every row exactly
+    for (const auto& r : rows_) {
+      const S v = r.a.dot(f.x) + r.c;
+      RBHD_ASSERT(r.kind == Row::eq ? v == S(0) : (r.kind == Row::ge ? v >= S(0) : v > S(0)));
+    }
+  }
+  return f;
+}
+
+}  // namespace rbhd

@@ -1,0 +1,129 @@
+// rbhd — the model concept and the snapshot every component reads (MATH.md §1).
+#pragma once
+
+#include "rbhd/core/constraints.hpp"
+#include "rbhd/core/error.hpp"
+#include "rbhd/core/scalar.hpp"
+
+#include <concepts>
+#include <map>
+
+namespace rbhd {
+
+/// How a tangential row whose normal is in the mode but which is not itself in it behaves
+/// (MATH.md §4): Coulomb sliding (default), or the chapter's literal flow (4) with no sliding force.
+enum class SlidingFriction { coulomb, none };
+
+/// Direction s_i ∈ {−1, +1} of each sliding tangential row, by constraint index (MATH.md §4).
+using Slip = std::map<std::size_t, int>;
+
+template <class S> struct State {
+  Vec<S> q, qd;
+};
+
+/// The exogenous arguments of F_I(t, q, qd, u) and G_{I,J}(t, u). An empty u means u = 0.
+template <class S> struct Input {
+  S t = S(0);
+  Vec<S> u;
+};
+
+/// A model of H's continuous data. `Scalar` is its scalar; with q, qd of size n() and u of size
+/// inputs():
+///  - `mass(q)` M(q), symmetric positive definite;        - `coriolis(q, qd)` C(q, qd) qd;
+///  - `potential_force(q)` N(q) = ∂V/∂q;                   - `applied_force(t, q, qd, u)` Y;
+///  - `gaps(q)` a_{α(k)}(q) for every k ∈ K (a tangential row reports its normal's gap);
+///  - `rows(q)` A(q), |K| × n: ∂a_k/∂q for normals, the velocity rows for tangentials;
+///  - `rows_dot_qd(q, qd)` Ȧ(q, qd) qd;                    - `friction(i)` μ_i (0 for normals);
+///  - `sliding_friction()`;
+///  - `constant_along_flow`: true when M, A, f and Ȧ qd do not change along any flow (polyhedral
+///    models with constant input), so trending orders are decided exactly at order 0 (MATH.md §5).
+template <class Mdl>
+concept Model = Scalar<typename Mdl::Scalar> &&
+    requires(const Mdl& m, const Vec<typename Mdl::Scalar>& v, const typename Mdl::Scalar& t,
+             std::size_t i) {
+      { m.n() } -> std::convertible_to<Eigen::Index>;
+      { m.inputs() } -> std::convertible_to<Eigen::Index>;
+      { m.constraints() } -> std::convertible_to<const ConstraintSet&>;
+      { m.mass(v) } -> std::convertible_to<Mat<typename Mdl::Scalar>>;
+      { m.coriolis(v, v) } -> std::convertible_to<Vec<typename Mdl::Scalar>>;
+      { m.potential_force(v) } -> std::convertible_to<Vec<typename Mdl::Scalar>>;
+      { m.applied_force(t, v, v, v) } -> std::convertible_to<Vec<typename Mdl::Scalar>>;
+      { m.gaps(v) } -> std::convertible_to<Vec<typename Mdl::Scalar>>;
+      { m.rows(v) } -> std::convertible_to<Mat<typename Mdl::Scalar>>;
+      { m.rows_dot_qd(v, v) } -> std::convertible_to<Vec<typename Mdl::Scalar>>;
+      { m.friction(i) } -> std::convertible_to<typename Mdl::Scalar>;
+      { m.sliding_friction() } -> std::convertible_to<SlidingFriction>;
+      { Mdl::constant_along_flow } -> std::convertible_to<bool>;
+    };
+
+/// Everything the components need at one (t, q, qd, u): the model evaluated once, validated.
+template <class S> struct Snapshot {
+  const ConstraintSet* K = nullptr;
+  SlidingFriction sliding = SlidingFriction::coulomb;
+  bool constant_along_flow = false;
+  S t = S(0);
+  Vec<S> q, qd;
+  Mat<S> M, Minv;
+  Vec<S> f;          ///< Y − C qd − N
+  Mat<S> A;          ///< |K| × n
+  Vec<S> Adot_qd;    ///< Ȧ qd, |K|
+  Vec<S> gap;        ///< a_{α(k)}(q), |K|
+  Vec<S> mu;         ///< μ_k, |K|
+
+  const ConstraintSet& constraints() const { return *K; }
+  Eigen::Index n() const { return q.size(); }
+  /// Tolerance scale of a_k(q): the size of the terms of an affine gap, Σ_j |A_kj q_j| + |a_k|.
+  S gap_scale(std::size_t k) const {
+    return dot_scale<S>(A.row(static_cast<Eigen::Index>(k)).transpose(), q) + abs_value(S(gap[k]));
+  }
+  bool touching(std::size_t k) const { return Tolerance<S>::is_zero(gap[k], gap_scale(k)); }
+  /// A_k qd and its sign under the tolerance policy.
+  S velocity(std::size_t k) const { return A.row(static_cast<Eigen::Index>(k)).dot(qd); }
+  int velocity_sign(std::size_t k) const {
+    return Tolerance<S>::sign(velocity(k), dot_scale<S>(A.row(static_cast<Eigen::Index>(k)).transpose(), qd));
+  }
+};
+
+namespace detail {
+template <class S> void check_vector(const Vec<S>& v, Eigen::Index size, const char* what) {
+  RBHD_THROW_UNLESS(v.size() == size, "dimension_mismatch",
+                    what << " has " << v.size() << " entries, the model needs " << size);
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    RBHD_THROW_UNLESS(!is_not_finite(v[i]), "not_a_number", what << "[" << i << "] is not a finite number");
+}
+/// M⁻¹ after checking that M is SPD; the error names the configuration.
+template <class S> Mat<S> checked_mass_inverse(const Mat<S>& M, const Vec<S>& q);
+}  // namespace detail
+
+/// Evaluates a model at (t, q, qd, u), checking sizes, finiteness and that M(q) is SPD.
+template <Model Mdl>
+Snapshot<typename Mdl::Scalar> snapshot(const Mdl& m, const State<typename Mdl::Scalar>& x,
+                                         const Input<typename Mdl::Scalar>& in = {}) {
+  using S = typename Mdl::Scalar;
+  const Eigen::Index n = m.n();
+  detail::check_vector<S>(x.q, n, "q");
+  detail::check_vector<S>(x.qd, n, "qd");
+  const Vec<S> u = in.u.size() == 0 ? Vec<S>(Vec<S>::Zero(m.inputs())) : in.u;
+  detail::check_vector<S>(u, m.inputs(), "u");
+  Snapshot<S> s;
+  s.K = &m.constraints();
+  s.sliding = m.sliding_friction();
+  s.constant_along_flow = Mdl::constant_along_flow;
+  s.t = in.t;
+  s.q = x.q;
+  s.qd = x.qd;
+  s.M = m.mass(x.q);
+  s.Minv = detail::checked_mass_inverse<S>(s.M, x.q);
+  s.f = m.applied_force(in.t, x.q, x.qd, u) - m.coriolis(x.q, x.qd) - m.potential_force(x.q);
+  s.A = m.rows(x.q);
+  s.Adot_qd = m.rows_dot_qd(x.q, x.qd);
+  s.gap = m.gaps(x.q);
+  const std::size_t k = s.K->size();
+  s.mu = Vec<S>::Zero(static_cast<Eigen::Index>(k));
+  for (std::size_t i = 0; i < k; ++i) s.mu[static_cast<Eigen::Index>(i)] = m.friction(i);
+  RBHD_DEMAND(s.A.rows() == static_cast<Eigen::Index>(k) && s.A.cols() == n);
+  RBHD_DEMAND(s.gap.size() == static_cast<Eigen::Index>(k) && s.Adot_qd.size() == static_cast<Eigen::Index>(k));
+  return s;
+}
+
+}  // namespace rbhd

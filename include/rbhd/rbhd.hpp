@@ -1,0 +1,4 @@
+// rbhd — rigid-body hybrid dynamics with plastic impact: the whole public interface.
+#pragma once
+
+#include "rbhd/hybrid/system.hpp"

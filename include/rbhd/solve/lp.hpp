@@ -1,0 +1,56 @@
+// rbhd — exact linear feasibility with strict inequalities (proofs/exact_lp.md).
+//
+// Decides whether {x : E x + e = 0, G x + g ≥ 0, H x + h > 0} is non-empty and returns a witness.
+// Strict rows are handled by maximising a common slack t ≤ 1 in H x + h ≥ t: the set is non-empty
+// iff the LP is feasible and (there are no strict rows or t* > 0). Solved by the two-phase dense
+// simplex method with Bland's rule, which terminates; in rational arithmetic every step is exact, so
+// the answer is exact. This one LP decides modes (1), candidate admissibility with redundant rows
+// (MATH.md §2, §5) and achievable transitions.
+#pragma once
+
+#include "rbhd/core/scalar.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace rbhd {
+
+template <class S> struct Feasible {
+  Vec<S> x;  ///< a witness
+  S slack;   ///< t*: the common margin of the strict rows at x (1 when there are none)
+};
+
+template <class S> class LinearSystem {
+ public:
+  explicit LinearSystem(Eigen::Index variables) : n_(variables) {}
+  Eigen::Index variables() const { return n_; }
+  void equal(const Vec<S>& a, const S& c) { add(Row::eq, a, c); }     ///< a·x + c = 0
+  void at_least(const Vec<S>& a, const S& c) { add(Row::ge, a, c); }  ///< a·x + c ≥ 0
+  void greater(const Vec<S>& a, const S& c) { add(Row::gt, a, c); }   ///< a·x + c > 0
+  /// A witness with the largest common strict slack (capped at 1), or nothing if infeasible.
+  std::optional<Feasible<S>> solve() const;
+  /// The smallest value a·x + c over the inequality rows at x (nothing if there are none): the
+  /// margin a decision had at its witness (MATH.md §7).
+  std::optional<S> smallest_inequality(const Vec<S>& x) const {
+    std::optional<S> m;
+    for (const auto& r : rows_)
+      if (r.kind != Row::eq) {
+        const S v = r.a.dot(x) + r.c;
+        if (!m || v < *m) m = v;
+      }
+    return m;
+  }
+
+ private:
+  enum class Row { eq, ge, gt };
+  struct Entry {
+    Row kind;
+    Vec<S> a;
+    S c;
+  };
+  void add(Row kind, const Vec<S>& a, const S& c);
+  Eigen::Index n_;
+  std::vector<Entry> rows_;
+};
+
+}  // namespace rbhd

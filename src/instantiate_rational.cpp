@@ -1,0 +1,2 @@
+#include "instantiate.hpp"
+RBHD_INSTANTIATE(rational)

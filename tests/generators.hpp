@@ -1,0 +1,40 @@
+// RapidCheck generators of random frictionless polyhedral systems, valid by construction:
+// rational SPD mass matrices, bounded polytopes containing the origin, and states in domains.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+
+#include "rbhd/rbhd.hpp"
+
+#include <iosfwd>
+#include <optional>
+
+namespace rbhd::testing {
+
+struct RandomSystem {
+  std::optional<PolyhedralModel<rational>> model;
+  Mode I;                  ///< a mode whose domain holds x
+  State<rational> x;
+  Vec<rational> u;
+  const PolyhedralModel<rational>& m() const { return *model; }
+};
+std::ostream& operator<<(std::ostream& os, const RandomSystem& s);
+
+/// n ∈ [1, 4]; M = L Lᵀ with L unit-free integer lower triangular (non-zero diagonal), so SPD;
+/// the first n gap normals are independent and the (n+1)-th is a negative positive combination of
+/// them, so {a ≥ 0} is a bounded simplex around the origin (d_k > 0); up to `extra` more random walls.
+/// With `redundant`, one more wall c_i + c_j, d_i + d_j is added through the face a_i = a_j = 0 and
+/// the state is put on it, so A_J has dependent rows there.
+rc::Gen<RandomSystem> random_system(int max_extra = 2, bool redundant = false);
+
+/// Velocity choices: `Kind::impact` makes some touching normal outside I approach (A_k qd < 0),
+/// `Kind::resting` makes none approach, `Kind::any` leaves qd random in ker A_I.
+enum class Velocity { any, impact, resting };
+/// A system whose state meets the velocity choice (or nothing when the geometry forbids it).
+rc::Gen<std::optional<RandomSystem>> with_velocity(rc::Gen<RandomSystem> g, Velocity v);
+
+/// A random α-closed mode touching at x (the target of a reset).
+rc::Gen<Mode> touching_mode(const RandomSystem& s);
+
+}  // namespace rbhd::testing
