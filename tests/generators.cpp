@@ -43,16 +43,16 @@ std::ostream& operator<<(std::ostream& os, const RandomSystem& s) {
   return os;
 }
 
-rc::Gen<RandomSystem> random_system(int max_extra, bool redundant) {
-  return rc::gen::exec([max_extra, redundant] {
-    const int n = *rc::gen::inRange(1, 5);
+rc::Gen<RandomSystem> random_system(int max_extra, bool redundant, int max_n) {
+  return rc::gen::exec([max_extra, redundant, max_n] {
+    const int n = *rc::gen::inRange(redundant ? 2 : 1, max_n + 1);  // two walls meet in a face only for n ≥ 2
     Mat<Q> L = Mat<Q>::Zero(n, n);
     for (int i = 0; i < n; ++i) {
       L(i, i) = *rc::gen::inRange(1, 4);
       for (int j = 0; j < i; ++j) L(i, j) = *rc::gen::inRange(-2, 3);
     }
     const Mat<Q> M = L * L.transpose();
-    const int extra = *rc::gen::inRange(0, max_extra + 1);
+    const int extra = redundant ? 0 : *rc::gen::inRange(0, max_extra + 1);
     const int k = n + 1 + extra;
     Mat<Q> C(k + (redundant ? 1 : 0), n);
     Vec<Q> d(C.rows());
@@ -67,8 +67,14 @@ rc::Gen<RandomSystem> random_system(int max_extra, bool redundant) {
       C.row(n + 1 + e) = c.transpose();
     }
     for (int i = 0; i < k; ++i) d[i] = *small_rational(1, 3, 2);
-    // A face: the first few walls of a random subset, shrunk until it is realised.
+    // A face: the first few walls of a random subset, shrunk until it is realised. With `redundant`,
+    // two walls of the simplex, which always meet in a face (any n of its n + 1 facets do).
     Mode N(*rc::gen::inRange<std::uint64_t>(0, std::uint64_t{1} << k));
+    if (redundant) {
+      const auto i = *rc::gen::inRange<std::size_t>(0, static_cast<std::size_t>(n + 1));
+      const auto j = (i + *rc::gen::inRange<std::size_t>(1, static_cast<std::size_t>(n + 1))) % static_cast<std::size_t>(n + 1);
+      N = Mode::of({i, j});
+    }
     std::optional<Vec<Q>> q;
     while (!(q = face_point(C.topRows(k), d.head(k), N))) N = N.without(N.indices().back());
     ConstraintSet K;
@@ -77,7 +83,7 @@ rc::Gen<RandomSystem> random_system(int max_extra, bool redundant) {
       std::vector<std::size_t> t;
       for (int i = 0; i < k; ++i)
         if (C.row(i).dot(*q) + d[i] == 0) t.push_back(static_cast<std::size_t>(i));
-      RC_PRE(t.size() >= 2u);
+      RBHD_DEMAND(t.size() >= 2u);
       const std::size_t i = t[*rc::gen::inRange<std::size_t>(0, t.size())], j = t[(i == t[0]) ? 1 : 0];
       C.row(k) = C.row(static_cast<Eigen::Index>(i)) + C.row(static_cast<Eigen::Index>(j));
       d[k] = d[static_cast<Eigen::Index>(i)] + d[static_cast<Eigen::Index>(j)];

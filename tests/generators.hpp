@@ -21,12 +21,12 @@ struct RandomSystem {
 };
 std::ostream& operator<<(std::ostream& os, const RandomSystem& s);
 
-/// n ∈ [1, 4]; M = L Lᵀ with L unit-free integer lower triangular (non-zero diagonal), so SPD;
+/// n ∈ [1, max_n]; M = L Lᵀ with L unit-free integer lower triangular (non-zero diagonal), so SPD;
 /// the first n gap normals are independent and the (n+1)-th is a negative positive combination of
 /// them, so {a ≥ 0} is a bounded simplex around the origin (d_k > 0); up to `extra` more random walls.
-/// With `redundant`, one more wall c_i + c_j, d_i + d_j is added through the face a_i = a_j = 0 and
-/// the state is put on it, so A_J has dependent rows there.
-rc::Gen<RandomSystem> random_system(int max_extra = 2, bool redundant = false);
+/// With `redundant` (n ≥ 2, no extra walls), one more wall c_i + c_j, d_i + d_j is added through the
+/// face a_i = a_j = 0 and the state is put on it, so A_J has dependent rows there.
+rc::Gen<RandomSystem> random_system(int max_extra = 2, bool redundant = false, int max_n = 4);
 
 /// Velocity choices: `Kind::impact` makes some touching normal outside I approach (A_k qd < 0),
 /// `Kind::resting` makes none approach, `Kind::any` leaves qd random in ker A_I.

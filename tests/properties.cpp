@@ -24,12 +24,6 @@ Mat<Q> kernel(const Mat<Q>& A) { return solve_affine<Q>(A, Vec<Q>::Zero(A.rows()
 
 Q energy(const Mat<Q>& M, const Vec<Q>& qd) { return qd.dot(M * qd) / 2; }
 
-std::vector<Mode> admissible_modes(const GuardResult<Q>& g) {
-  std::vector<Mode> r;
-  for (const auto& c : g.admissible) r.push_back(c.mode);
-  return r;
-}
-
 // proofs/transitions.md
 RC_GTEST_PROP(Properties, TransitionsSymmetricIrreflexiveUnion, ()) {
   const auto s = *random_system();
@@ -193,7 +187,7 @@ RC_GTEST_PROP(Properties, FrictionlessRedundantUniqueAdmissible, ()) {
 // proofs/achievable_exact.md: every witness of Γ̃ is in its guard, and every transition a guard
 // takes at a random state is in Γ̃.
 RC_GTEST_PROP(Properties, AchievableWitnessesAndCompleteness, ()) {
-  const auto s = *random_system(1);
+  const auto s = *random_system(1, false, 3);  // Γ̃ enumerates every touching set, case and scope
   const Input<Q> in{Q(0), s.u};
   const auto A = achievable(s.m(), in);
   for (const auto& t : A.transitions) {

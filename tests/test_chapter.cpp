@@ -29,7 +29,9 @@ TYPED_TEST(Chapter, Eq12_Modes) {
     for (std::size_t k = 0; k < 4; ++k) {
       const S ak = a[static_cast<Eigen::Index>(k)];
       EXPECT_TRUE(ak >= S(0) || same<S>(ak, S(0))) << this->K.label(w.mode);
-      if (w.mode.contains(k)) EXPECT_TRUE(same<S>(ak, S(0))) << this->K.label(w.mode);
+      if (w.mode.contains(k)) {
+        EXPECT_TRUE(same<S>(ak, S(0))) << this->K.label(w.mode);
+      }
     }
   }
   for (const char* excluded : {"13", "24", "123", "124", "134", "234", "1234"})
@@ -38,7 +40,6 @@ TYPED_TEST(Chapter, Eq12_Modes) {
 
 // (13) Γ is exactly the 40 pairs listed.
 TYPED_TEST(Chapter, Eq13_Transitions) {
-  using S = TypeParam;
   const auto Gamma = transitions(modes(this->model).list());
   std::set<std::pair<std::string, std::string>> got;
   for (const auto& t : Gamma) got.insert({this->K.label(t.from), this->K.label(t.to)});

@@ -15,7 +15,9 @@ template <class S> class Practice : public ::testing::Test {
   std::vector<std::string> decide(const std::string& I, State<S> x, std::initializer_list<const char*> u,
                                   const Vec<S>& motion) const {
     const auto g = guard(model, M(I), x, input<S>(u));
-    if (g.admissible.size() == 1) EXPECT_TRUE(same<S>(g.admissible[0].motion, motion));
+    if (g.admissible.size() == 1) {
+      EXPECT_TRUE(same<S>(g.admissible[0].motion, motion));
+    }
     return admissible_labels<S>(K, g);
   }
 };
@@ -40,6 +42,7 @@ TYPED_TEST(Practice, Problem1_Guard_3_2) {
   EXPECT_EQ(this->decide("3", state<S>({"1", "-1"}, {"5", "0"}), {"0", "0"}, vec<S>({"1", "2"})), L{"2"});
   // At rest at the corner, pushed up along wall 2 (λ_2 = (2u_x − u_y)/5 ≥ 0, A_3 q̈ > 0).
   EXPECT_EQ(this->decide("3", state<S>({"1", "-1"}, {"0", "0"}), {"3", "1"}, vec<S>({"1/2", "1"})), L{"2"});
+  EXPECT_EQ(this->decide("3", state<S>({"1", "-1"}, {"0", "0"}), {"1", "1"}, vec<S>({"3/10", "3/5"})), L{"2"});  // λ_2 = 1/5
 }
 
 // (4,3): sliding down wall 4 (ẋ < 0) into the floor at corner 34 = (−2, −1): the corner is acute
@@ -59,6 +62,15 @@ TYPED_TEST(Practice, Problem1_Guard_0_23) {
   EXPECT_EQ(this->decide("0", state<S>({"1", "-1"}, {"4", "-1"}), {"0", "0"}, vec<S>({"2/5", "4/5"})), L{"2"});
   // Down wall 2's direction into the floor (ẋ < 0): the floor alone, qd⁺ = (ẋ, 0).
   EXPECT_EQ(this->decide("0", state<S>({"1", "-1"}, {"-1", "-3"}), {"0", "0"}, vec<S>({"-1", "0"})), L{"3"});
+  // proofs/practice_1.md's table: 23 iff ẋ ≥ 0 and ẋ + 2ẏ ≤ 0; 2 iff ẋ > 0 and −ẋ/2 < ẏ < 2ẋ; 3 iff ẋ < 0.
+  EXPECT_EQ(this->decide("0", state<S>({"1", "-1"}, {"1", "-1/4"}), {"0", "0"}, vec<S>({"1/10", "1/5"})), L{"2"});
+  EXPECT_EQ(this->decide("0", state<S>({"1", "-1"}, {"0", "-1"}), {"0", "0"}, vec<S>({"0", "0"})), L{"23"});  // P̂ = (0, m)
+  EXPECT_EQ(this->decide("0", state<S>({"1", "-1"}, {"2", "-1"}), {"0", "0"}, vec<S>({"0", "0"})), L{"23"});  // P̂ = (m, 0)
+  EXPECT_EQ(this->decide("0", state<S>({"1", "-1"}, {"0", "0"}), {"1", "-1"}, vec<S>({"0", "0"})), L{"23"});
+  const auto g = guard(this->model, Mode(), state<S>({"1", "-1"}, {"0", "-1"}));
+  EXPECT_TRUE(same<S>(g.admissible[0].force, vec<S>({"0", "2"})));
+  const auto h = guard(this->model, Mode(), state<S>({"1", "-1"}, {"1", "-1/4"}));
+  EXPECT_TRUE(same<S>(h.admissible[0].force, vec<S>({"9/10"})));  // P̂_2 = 9m/20
 }
 
 // The resets of practice problem 1: R_{2,3}, R_{3,2}, R_{4,3}, R_{0,23}.

@@ -64,16 +64,21 @@ template <class S> AchievableSet<S> achievable(const PolyhedralModel<S>& m, cons
       if (!K.alpha(I).subset_of(T)) continue;
       const Mode iv = K.over_normals(T);
       // Impulsive: A_I qd = 0 and some k ∈ T∖I_n with A_k qd < 0; candidates J ⊆ I_IV.
-      for (auto k : T.minus(I).indices())
+      for (auto k : T.minus(I).indices()) {
+        const auto impacting = [&](LinearSystem<S>& lp) {
+          for (auto i : I.indices()) lp.equal(detail::on_qd<S>(row(i), lp.variables()), S(0));
+          lp.greater(detail::on_qd<S>(Vec<S>(-row(k)), lp.variables()), S(0));
+        };
+        LinearSystem<S> velocities(n);  // no candidate can succeed if no velocity impacts k
+        impacting(velocities);
+        if (!velocities.solve()) continue;
         for_each_subset(iv, [&](Mode J) {
           if (J == I || !K.alpha_closed(J)) return;
           detail::for_each_slip(sliding_rows(K, J, x.sliding), {}, [&](const Slip& slip) {
-            attempt(J, slip, Case::impulsive, iv, qT, [&](LinearSystem<S>& lp) {
-              for (auto i : I.indices()) lp.equal(detail::on_qd<S>(row(i), lp.variables()), S(0));
-              lp.greater(detail::on_qd<S>(Vec<S>(-row(k)), lp.variables()), S(0));
-            });
+            attempt(J, slip, Case::impulsive, iv, qT, impacting);
           });
         });
+      }
       // Non-impulsive: the scope S = I_FA, I ⊆ S ⊆ I_IV, α(S) ⊆ S; candidates J ⊆ S.
       for_each_subset(iv, [&](Mode Sc) {
         if (!I.subset_of(Sc) || !K.alpha_closed(Sc)) return;
@@ -85,6 +90,9 @@ template <class S> AchievableSet<S> achievable(const PolyhedralModel<S>& m, cons
             for (auto k : T.minus(Sc).indices()) lp.greater(detail::on_qd<S>(row(k), lp.variables()), S(0));
             for (const auto& [i, s] : sigma) lp.greater(detail::on_qd<S>(Vec<S>(S(s) * row(i)), lp.variables()), S(0));
           };
+          LinearSystem<S> velocities(n);  // is this scope with these signs realised by some qd?
+          velocity(velocities);
+          if (!velocities.solve()) return;
           for_each_subset(Sc, [&](Mode J) {
             if (J == I || !K.alpha_closed(J)) return;
             Slip outside;  // sliding rows of J outside S slide with their velocity's sign σ
