@@ -15,7 +15,8 @@ add_executable(rbhd_tests
   test_chapter.cpp
   test_practice.cpp
   test_redundant.cpp
-  test_errors.cpp)
+  test_errors.cpp
+  test_friction.cpp)
 target_link_libraries(rbhd_tests PRIVATE rbhd_testing)
 target_compile_options(rbhd_tests PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_tests DISCOVERY_TIMEOUT 60)
