@@ -28,6 +28,12 @@ std::ostream& operator<<(std::ostream& os, const RandomSystem& s);
 /// face a_i = a_j = 0 and the state is put on it, so A_J has dependent rows there.
 rc::Gen<RandomSystem> random_system(int max_extra = 2, bool redundant = false, int max_n = 4);
 
+/// A point mass (n = 2) in a random convex polygon (a triangle around the origin and up to max_extra
+/// more walls), random SPD M, each wall with probability 3/4 frictional: a tangential row ⊥ its normal
+/// declared right after it, μ ∈ {0, 1/3, 1/2, 1, 2}; Coulomb sliding. The state is on a random face,
+/// I a random α-closed set of touching rows, qd random in ker A_I (zero with probability 1/4).
+rc::Gen<RandomSystem> random_friction_system(int max_extra = 2);
+
 /// Velocity choices: `Kind::impact` makes some touching normal outside I approach (A_k qd < 0),
 /// `Kind::resting` makes none approach, `Kind::any` leaves qd random in ker A_I.
 enum class Velocity { any, impact, resting };

@@ -173,6 +173,37 @@ TYPED_TEST(Friction, PainleveSingular) {
   EXPECT_FALSE(f.force_unique);
 }
 
+// At an impact a single planar contact has exactly one admissible element for any SPD M and μ
+// (proofs/painleve.md): with M = [[1, 1], [1, 2]] and μ = 2 it sticks iff 3ẋ + 5ẏ ≤ 0, else slides
+// with s = +1. A reset forced to the wrong slip is rejected by the guard, and it would gain energy.
+TYPED_TEST(Friction, PainleveImpact) {
+  using S = TypeParam;
+  const auto model = floor_model<S>(coupled<S>(), v<S>("2"));
+  const auto& K = model.constraints();
+  struct Row { const char* xd; const char* yd; L expected; Vec<S> impulse, qd_plus; };
+  for (const Row& r : {Row{"2", "-1", L{"n t+"}, vec<S>({"1/3"}), vec<S>({"1/3", "0"})},
+                       Row{"1", "-1", L{"nt"}, vec<S>({"1", "0"}), vec<S>({"0", "0"})},
+                       Row{"-1", "-1", L{"nt"}, vec<S>({"3", "2"}), vec<S>({"0", "0"})},
+                       Row{"5", "-3", L{"nt"}, vec<S>({"1", "-2"}), vec<S>({"0", "0"})},  // on the cone's edge
+                       Row{"1/4", "-1", L{"nt"}, vec<S>({"7/4", "3/4"}), vec<S>({"0", "0"})}}) {
+    const auto g = guard(model, Mode(), state<S>({"0", "0"}, {r.xd, r.yd}));
+    ASSERT_EQ(described<S>(K, g), r.expected) << r.xd << ", " << r.yd;
+    EXPECT_TRUE(same<S>(g.admissible[0].force, r.impulse));
+    EXPECT_TRUE(same<S>(g.admissible[0].motion, r.qd_plus));
+  }
+  const auto low = floor_model<S>(coupled<S>(), v<S>("1/4"));
+  const auto g = guard(low, Mode(), state<S>({"0", "0"}, {"-1", "-1"}));
+  ASSERT_EQ(described<S>(K, g), L{"n t-"});
+  EXPECT_TRUE(same<S>(g.admissible[0].force, vec<S>({"4/3"})));
+  EXPECT_TRUE(same<S>(g.admissible[0].motion, vec<S>({"-5/3", "0"})));
+  // The pre-impact slip direction, forced: qd⁺ = (−17/12, 0) slides against s, energy 25/32 → 289/288.
+  const auto forced = reset(model, Mode(), K.mode({"n"}), state<S>({"0", "0"}, {"1/4", "-1"}), Slip{{1, +1}});
+  EXPECT_TRUE(same<S>(forced.qd, vec<S>({"-17/12", "0"})));
+  const auto energy = [](const Vec<S>& qd) { return S(qd.dot(coupled<S>() * qd) / S(2)); };
+  EXPECT_TRUE(same<S>(energy(vec<S>({"1/4", "-1"})), v<S>("25/32")));
+  EXPECT_TRUE(same<S>(energy(forced.qd), v<S>("289/288")));
+}
+
 // sliding_friction "none": the chapter's literal flow (4), no sliding force.
 TYPED_TEST(Friction, SlidingNoneIsChapterFlow) {
   using S = TypeParam;

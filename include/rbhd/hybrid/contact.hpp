@@ -51,6 +51,8 @@ template <class S> struct ContactSystem {
   Vec<S> target;                  ///< required A_J · motion
   AffineSolution<S> force;        ///< the solution set of A_J W x = target − A_J base
   bool motion_unique = true;      ///< W · ker = 0 (always for frictionless or sticking modes)
+  S force_scale = S(0);           ///< size of the terms forming the force (Tolerance scale)
+  S motion_scale = S(0);          ///< size of the terms forming the motion
 
   Vec<S> motion(const Vec<S>& x) const { return base + W * x; }
   /// The force and the motion as affine maps of nullspace coordinates z (x = x₀ + N z).
@@ -61,18 +63,18 @@ template <class S> struct ContactSystem {
 /// Builds the contact system of (J, slip) at a snapshot. `slip` must give every sliding row.
 template <class S> ContactSystem<S> contact_system(const Snapshot<S>& x, Mode J, const Slip& slip, Case c);
 
-/// Adds U_J(x) ≥ 0 for a force or impulse x = F(y) (MATH.md §2: x_k ≥ 0 for a normal k,
+/// Adds U_J(x) ≥ 0 for a force or impulse x = F(y), whose terms have size `force_scale` (MATH.md §2: x_k ≥ 0 for a normal k,
 /// μ_i x_{α(i)} ± x_i ≥ 0 for a tangential i, the planar cone written as two linear rows).
 template <class S>
 void add_admissibility_rows(LinearSystem<S>& lp, const Snapshot<S>& x, const std::vector<std::size_t>& rows,
-                            const Affine<S>& F);
+                            const Affine<S>& F, const S& force_scale);
 
 /// Adds the strict separation rows of a candidate (J, s) with scope `scope` (MATH.md §5):
 /// A_k m + d_k > 0 for normals k ∈ scope∖J, and s_i (A_i m + d_i) > 0 for sliding tangentials
 /// i ∈ scope∖J whose normal is in J, where m = Mo(y) is the motion and d = Ȧ qd (FA) or 0 (IV).
 template <class S>
 void add_separation_rows(LinearSystem<S>& lp, const Snapshot<S>& x, Mode scope, Mode J, const Slip& slip,
-                         const Affine<S>& Mo, const Vec<S>& d);
+                         const Affine<S>& Mo, const Vec<S>& d, const S& motion_scale);
 
 /// U(x) for the rows of J: x_k for normals, μ_i x_{α(i)} − |x_i| for tangentials (MATH.md §2).
 template <class S> Vec<S> admissibility(const Snapshot<S>& x, const std::vector<std::size_t>& rows, const Vec<S>& force);

@@ -53,8 +53,8 @@ template <class S> AchievableSet<S> achievable(const PolyhedralModel<S>& m, cons
       else Mo.c = sys.base;                                                  // q̈ = M⁻¹ f + W λ
       for (auto k : sys.rows)  // A_J · motion = 0 (Ȧ = 0 for polyhedral models)
         lp.equal((row(k).transpose() * Mo.L).transpose(), row(k).dot(Mo.c));
-      add_admissibility_rows(lp, x, sys.rows, F);
-      add_separation_rows(lp, x, scope, J, sys.slip, Mo, no_d);
+      add_admissibility_rows(lp, x, sys.rows, F, S(0));  // variables, not computed values: entries are the scale
+      add_separation_rows(lp, x, scope, J, sys.slip, Mo, no_d, S(0));
       if (const auto w = lp.solve()) {
         found.push_back(J);
         r.transitions.push_back({I, J, c, qT, w->x.head(n)});

@@ -40,8 +40,8 @@ template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I) {
       if (!sys.force.consistent) return;  // no solution of its equations: not admissible
       LinearSystem<S> lp(sys.force.nullspace.cols());
       const Affine<S> F = sys.force_map(), Mo = sys.motion_map();
-      add_admissibility_rows(lp, x, sys.rows, F);
-      add_separation_rows(lp, x, g.scope, J, slip, Mo, d);
+      add_admissibility_rows(lp, x, sys.rows, F, sys.force_scale);
+      add_separation_rows(lp, x, g.scope, J, slip, Mo, d, sys.motion_scale);
       const auto w = lp.solve();
       if (!w) return;
       Candidate<S> c;
@@ -82,10 +82,12 @@ template <class S> bool outlet(const Snapshot<S>& x, Mode I) {
     if (continues || !sys.force.consistent) return;
     LinearSystem<S> lp(sys.force.nullspace.cols());
     const Affine<S> Mo = sys.motion_map();
-    add_admissibility_rows(lp, x, sys.rows, sys.force_map());
+    add_admissibility_rows(lp, x, sys.rows, sys.force_map(), sys.force_scale);
     for (auto k : resting.indices()) {
       const auto kk = static_cast<Eigen::Index>(k);
-      lp.at_least((x.A.row(kk) * Mo.L).transpose(), x.A.row(kk).dot(Mo.c) + x.Adot_qd[kk]);
+      lp.at_least((x.A.row(kk) * Mo.L).transpose(), x.A.row(kk).dot(Mo.c) + x.Adot_qd[kk],
+                  S(dot_scale<S>(x.A.row(kk).transpose(), Vec<S>::Constant(x.n(), sys.motion_scale)) +
+                    abs_value(S(x.Adot_qd[kk]))));
     }
     continues = lp.solve().has_value();
   });

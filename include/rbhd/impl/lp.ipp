@@ -5,9 +5,9 @@
 
 namespace rbhd {
 
-template <class S> void LinearSystem<S>::add(Row kind, const Vec<S>& a, const S& c) {
+template <class S> void LinearSystem<S>::add(Row kind, const Vec<S>& a, const S& c, const S& scale) {
   RBHD_DEMAND(a.size() == n_);
-  rows_.push_back({kind, a, c});
+  rows_.push_back({kind, a, c, scale});
 }
 
 namespace detail {
@@ -107,7 +107,7 @@ template <class S> std::optional<Feasible<S>> LinearSystem<S>::solve() const {
     scale = S(0);
     for (const auto& r : rows_) {
       for (Eigen::Index j = 0; j < n_; ++j) scale = std::max<S>(scale, abs_value(S(r.a[j])));
-      scale = std::max<S>(scale, abs_value(r.c));
+      scale = std::max<S>(scale, std::max<S>(abs_value(r.c), r.scale));
     }
     if (scale == S(0)) scale = S(1);
   }

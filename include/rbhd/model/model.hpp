@@ -57,6 +57,7 @@ concept Model = Scalar<typename Mdl::Scalar> &&
     };
 
 /// Everything the components need at one (t, q, qd, u): the model evaluated once, validated.
+/// It refers to the model's constraint set (like a view): it must not outlive the model.
 template <class S> struct Snapshot {
   const ConstraintSet* K = nullptr;
   SlidingFriction sliding = SlidingFriction::coulomb;

@@ -24,9 +24,11 @@ template <class S> class LinearSystem {
  public:
   explicit LinearSystem(Eigen::Index variables) : n_(variables) {}
   Eigen::Index variables() const { return n_; }
-  void equal(const Vec<S>& a, const S& c) { add(Row::eq, a, c); }     ///< a·x + c = 0
-  void at_least(const Vec<S>& a, const S& c) { add(Row::ge, a, c); }  ///< a·x + c ≥ 0
-  void greater(const Vec<S>& a, const S& c) { add(Row::gt, a, c); }   ///< a·x + c > 0
+  /// The rows a·x + c = 0, ≥ 0, > 0. `scale` is the size of the terms that formed a and c (for the
+  /// tolerance policy, MATH.md §7); by default the size of a and c themselves.
+  void equal(const Vec<S>& a, const S& c, const S& scale = S(0)) { add(Row::eq, a, c, scale); }
+  void at_least(const Vec<S>& a, const S& c, const S& scale = S(0)) { add(Row::ge, a, c, scale); }
+  void greater(const Vec<S>& a, const S& c, const S& scale = S(0)) { add(Row::gt, a, c, scale); }
   /// A witness with the largest common strict slack (capped at 1), or nothing if infeasible.
   std::optional<Feasible<S>> solve() const;
   /// The smallest value a·x + c over the inequality rows at x (nothing if there are none): the
@@ -47,8 +49,9 @@ template <class S> class LinearSystem {
     Row kind;
     Vec<S> a;
     S c;
+    S scale;
   };
-  void add(Row kind, const Vec<S>& a, const S& c);
+  void add(Row kind, const Vec<S>& a, const S& c, const S& scale);
   Eigen::Index n_;
   std::vector<Entry> rows_;
 };
