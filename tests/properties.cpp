@@ -57,6 +57,13 @@ RC_GTEST_PROP(Properties, ModesClosedUnderSubsets, ()) {
     });
   }
   RC_ASSERT(J.contains(Mode()));
+  for (const auto& e : J.excluded) {  // each exclusion's Farkas certificate is exact
+    RC_ASSERT((s.m().gap_matrix().transpose() * e.farkas).isZero());
+    RC_ASSERT(s.m().gap_offsets().dot(e.farkas) == -1);
+    for (auto k : K.normals().minus(e.normals).indices()) RC_ASSERT(e.farkas[static_cast<Eigen::Index>(k)] >= 0);
+    RC_ASSERT(!J.contains(e.normals));
+  }
+  RC_CLASSIFY(!J.excluded.empty(), "some set excluded");
 }
 
 // proofs/reset_projection.md
@@ -222,6 +229,7 @@ RC_GTEST_PROP(Properties, CrossScalarAgreement, ()) {
   const auto exact = guard(s.m(), s.I, s.x, Input<Q>{Q(0), s.u});
   agree<double>(s, exact);
   agree<mp50>(s, exact);
+  agree<mp100>(s, exact);
 }
 
 }  // namespace

@@ -36,6 +36,18 @@ TYPED_TEST(Chapter, Eq12_Modes) {
   }
   for (const char* excluded : {"13", "24", "123", "124", "134", "234", "1234"})
     EXPECT_FALSE(J.contains(this->M(excluded))) << excluded;
+  // The minimal excluded sets are 13 and 24, each with a Farkas certificate: Σ y_k a_k(q) ≡ −1.
+  ASSERT_EQ(J.excluded.size(), 2u);
+  EXPECT_EQ(this->K.label(J.excluded[0].normals), "13");
+  EXPECT_EQ(this->K.label(J.excluded[1].normals), "24");
+  for (const auto& e : J.excluded) {
+    EXPECT_TRUE(same<S>(Vec<S>(this->model.gap_matrix().transpose() * e.farkas), vec<S>({"0", "0"})));
+    EXPECT_TRUE(same<S>(S(this->model.gap_offsets().dot(e.farkas)), S(-1)));
+    for (std::size_t k = 0; k < 4; ++k)
+      if (!e.normals.contains(k)) {
+        EXPECT_GE(e.farkas[static_cast<Eigen::Index>(k)], S(0));
+      }
+  }
 }
 
 // (13) Γ is exactly the 40 pairs listed.

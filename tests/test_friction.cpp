@@ -204,6 +204,27 @@ TYPED_TEST(Friction, PainleveImpact) {
   EXPECT_TRUE(same<S>(energy(forced.qd), v<S>("289/288")));
 }
 
+// In 3-D two tangential rows per contact form a friction pyramid (MATH.md §2): a point on the floor
+// z = 0 sticks iff |u_x| ≤ μ(−u_z) and |u_y| ≤ μ(−u_z); otherwise each violated row slides.
+TYPED_TEST(Friction, PyramidIn3D) {
+  using S = TypeParam;
+  ConstraintSet K;
+  K.add_normal("n");
+  K.add_tangential("x", "n");
+  K.add_tangential("y", "n");
+  Mat<S> C(3, 3);
+  C << S(0), S(0), S(1), S(1), S(0), S(0), S(0), S(1), S(0);
+  Vec<S> mu(3);
+  mu << S(0), S(1), S(1);
+  const PolyhedralModel<S> model(K, Mat<S>(Mat<S>::Identity(3, 3)), C, Vec<S>(Vec<S>::Zero(3)), mu);
+  const auto rest = state<S>({"0", "0", "0"}, {"0", "0", "0"});
+  const auto decide = [&](std::initializer_list<const char*> u) { return described<S>(K, guard(model, K.mode({"n"}), rest, input<S>(u))); };
+  EXPECT_EQ(decide({"1", "-1", "-2"}), L{"nxy"});     // inside the pyramid (a cone would say the same)
+  EXPECT_EQ(decide({"3/2", "3/2", "-2"}), L{"nxy"});  // inside the pyramid, outside the cone |u_t| ≤ μ(−u_z)
+  EXPECT_EQ(decide({"3", "1", "-2"}), L{"ny x+"});    // x slides, y sticks
+  EXPECT_EQ(decide({"-3", "-5", "-2"}), L{"n x- y-"});
+}
+
 // sliding_friction "none": the chapter's literal flow (4), no sliding force.
 TYPED_TEST(Friction, SlidingNoneIsChapterFlow) {
   using S = TypeParam;

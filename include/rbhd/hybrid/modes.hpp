@@ -13,8 +13,17 @@ template <class S> struct ModeWitness {
   Vec<S> q;  ///< a configuration with a_{I_n}(q) = 0 and a_{K_n}(q) ≥ 0
 };
 
+/// Why a set of normals N can never touch at once: a Farkas certificate y over K_n with y_k ≥ 0 off N,
+/// Σ_k y_k c_k = 0 and Σ_k y_k d_k = −1, so Σ_k y_k a_k(q) = −1 for every q — impossible when a_N = 0
+/// and the other gaps are ≥ 0.
+template <class S> struct ModeExclusion {
+  Mode normals;    ///< a minimal infeasible set N (every mode containing it is excluded)
+  Vec<S> farkas;   ///< y, one entry per constraint of K (0 for tangential rows)
+};
+
 template <class S> struct ModeSet {
   std::vector<ModeWitness<S>> modes;  ///< by size, then lexicographically by indices (the chapter's order)
+  std::vector<ModeExclusion<S>> excluded;  ///< the minimal infeasible normal sets, each with its certificate
   bool exact = false;                 ///< decided in exact arithmetic
   std::optional<std::size_t> find(Mode I) const {
     for (std::size_t i = 0; i < modes.size(); ++i)
@@ -30,8 +39,8 @@ template <class S> struct ModeSet {
 };
 
 /// 𝒥 = {I ⊆ K : α(I) ⊆ I, ∃q: a_{I_n}(q) = 0, a_{K_n}(q) ≥ 0} (eq. 1). For affine gaps each normal set
-/// is one LP (rbhd/solve/lp.hpp): exact in rational, with a witness q per mode. Supersets of an
-/// infeasible normal set are skipped (they are infeasible too).
+/// is one LP (rbhd/solve/lp.hpp): exact in rational, with a witness q per mode and a Farkas
+/// certificate per minimal excluded normal set. Supersets of an infeasible set are infeasible too.
 template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m);
 
 struct Transition {

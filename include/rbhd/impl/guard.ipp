@@ -52,6 +52,8 @@ template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I) {
       c.motion_unique = sys.motion_unique;
       c.force_unique = sys.force.unique();
       c.margin = lp.smallest_inequality(w->x);
+      // Invariant: the chosen force meets its inequalities (exactly in rational).
+      RBHD_ASSERT(!c.margin || !(*c.margin < -Tolerance<S>::absolute(S(S(1) + sys.force_scale + sys.motion_scale))));
       g.admissible.push_back(std::move(c));
     });
   });

@@ -20,6 +20,33 @@ template <class S> LinearSystem<S> touching_lp(const PolyhedralModel<S>& m, Mode
   }
   return lp;
 }
+/// The Farkas alternative of touching_lp(N): y with y_k ≥ 0 off N, Σ y_k c_k = 0, Σ y_k d_k = −1.
+template <class S> Vec<S> farkas_certificate(const PolyhedralModel<S>& m, Mode N) {
+  const ConstraintSet& K = m.constraints();
+  const auto normals = K.normals().indices();
+  const auto k = static_cast<Eigen::Index>(normals.size());
+  LinearSystem<S> lp(k);
+  for (Eigen::Index j = 0; j < m.n(); ++j) {
+    Vec<S> a(k);
+    for (Eigen::Index r = 0; r < k; ++r) a[r] = m.gap_matrix()(static_cast<Eigen::Index>(normals[static_cast<std::size_t>(r)]), j);
+    lp.equal(a, S(0));
+  }
+  Vec<S> d(k);
+  for (Eigen::Index r = 0; r < k; ++r) d[r] = m.gap_offsets()[static_cast<Eigen::Index>(normals[static_cast<std::size_t>(r)])];
+  lp.equal(d, S(1));
+  for (Eigen::Index r = 0; r < k; ++r)
+    if (!N.contains(normals[static_cast<std::size_t>(r)])) {
+      Vec<S> e = Vec<S>::Zero(k);
+      e[r] = S(1);
+      lp.at_least(e, S(0));
+    }
+  const auto w = lp.solve();
+  RBHD_DEMAND(w.has_value());  // Farkas' lemma: exactly one of the two systems is feasible
+  Vec<S> y = Vec<S>::Zero(static_cast<Eigen::Index>(K.size()));
+  for (Eigen::Index r = 0; r < k; ++r) y[static_cast<Eigen::Index>(normals[static_cast<std::size_t>(r)])] = w->x[r];
+  return y;
+}
+
 }  // namespace detail
 
 template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m) {
@@ -33,6 +60,7 @@ template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m) {
     const auto w = detail::touching_lp(m, N, false).solve();
     if (!w) {
       infeasible.push_back(N);
+      r.excluded.push_back({N, detail::farkas_certificate(m, N)});
       return;
     }
     for_each_subset(K.over_normals(N).minus(N), [&](Mode tangential) { r.modes.push_back({N | tangential, w->x}); });
