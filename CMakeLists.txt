@@ -16,6 +16,8 @@ option(RBHD_TESTS "Build the tests" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
 
 # Warnings: project code only. Third-party headers (Eigen, Boost, RapidCheck, GoogleTest) come in as
 # SYSTEM headers, so their own warnings are silent. The exception list, for warnings GCC 12 raises in
@@ -33,6 +35,7 @@ endif()
 add_library(rbhd
   src/constraints.cpp
   src/contact.cpp
+  src/expression.cpp
   src/scalar.cpp
   src/transitions.cpp
   src/instantiate_double.cpp
@@ -49,6 +52,16 @@ if(RBHD_CHECKED)
   target_compile_definitions(rbhd PUBLIC RBHD_CHECKED)
 endif()
 
+# Model files, the JSON-lines oracle and the command line `rbhd` (INTERFACE.md).
+add_library(rbhd_io src/model_file.cpp src/oracle.cpp)
+add_library(rbhd::rbhd_io ALIAS rbhd_io)
+target_link_libraries(rbhd_io PUBLIC rbhd nlohmann_json::nlohmann_json)
+target_compile_options(rbhd_io PRIVATE ${RBHD_WARNINGS})
+add_executable(rbhd_cli src/cli/main.cpp)
+set_target_properties(rbhd_cli PROPERTIES OUTPUT_NAME rbhd)
+target_link_libraries(rbhd_cli PRIVATE rbhd_io CLI11::CLI11)
+target_compile_options(rbhd_cli PRIVATE ${RBHD_WARNINGS})
+
 # The chapter walkthrough (README's main command).
 add_executable(chapter_walkthrough examples/01_chapter_walkthrough.cpp)
 target_link_libraries(chapter_walkthrough PRIVATE rbhd)
@@ -57,7 +70,8 @@ target_compile_options(chapter_walkthrough PRIVATE ${RBHD_WARNINGS})
 # Installation and the CMake package: find_package(rbhd) on an installed tree.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS rbhd EXPORT rbhdTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS rbhd rbhd_io EXPORT rbhdTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS rbhd_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT rbhdTargets NAMESPACE rbhd:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rbhd)
 configure_package_config_file(cmake/rbhdConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/rbhdConfig.cmake

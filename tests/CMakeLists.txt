@@ -16,6 +16,7 @@ add_executable(rbhd_tests
   test_practice.cpp
   test_redundant.cpp
   test_errors.cpp
+  test_expression.cpp
   test_friction.cpp)
 target_link_libraries(rbhd_tests PRIVATE rbhd_testing)
 target_compile_options(rbhd_tests PRIVATE ${RBHD_WARNINGS})

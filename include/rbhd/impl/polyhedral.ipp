@@ -7,8 +7,8 @@ namespace rbhd {
 
 template <class S>
 PolyhedralModel<S>::PolyhedralModel(ConstraintSet K, Mat<S> mass, Mat<S> rows, Vec<S> offsets,
-                                    Vec<S> friction, Vec<S> force, SlidingFriction sliding)
-    : K_(std::move(K)), M_(std::move(mass)), C_(std::move(rows)), d_(std::move(offsets)),
+                                    Vec<S> friction, Vec<S> force, SlidingFriction sliding, Mat<S> input)
+    : K_(std::move(K)), M_(std::move(mass)), C_(std::move(rows)), G_(std::move(input)), d_(std::move(offsets)),
       mu_(std::move(friction)), Y0_(std::move(force)), sliding_(sliding) {
   const auto n = M_.rows();
   const auto k = static_cast<Eigen::Index>(K_.size());
@@ -19,6 +19,8 @@ PolyhedralModel<S>::PolyhedralModel(ConstraintSet K, Mat<S> mass, Mat<S> rows, V
   RBHD_THROW_UNLESS(d_.size() == k, "dimension_mismatch", "gap offsets have " << d_.size() << " entries, expected " << k);
   if (mu_.size() == 0) mu_ = Vec<S>::Zero(k);
   if (Y0_.size() == 0) Y0_ = Vec<S>::Zero(n);
+  if (G_.rows() == 0 && G_.cols() == 0) G_ = Mat<S>::Identity(n, n);
+  RBHD_THROW_UNLESS(G_.rows() == n, "dimension_mismatch", "input matrix has " << G_.rows() << " rows, expected " << n);
   RBHD_THROW_UNLESS(mu_.size() == k, "dimension_mismatch", "friction has " << mu_.size() << " entries, expected " << k);
   RBHD_THROW_UNLESS(Y0_.size() == n, "dimension_mismatch", "force has " << Y0_.size() << " entries, expected " << n);
   RBHD_THROW_UNLESS(is_symmetric_positive_definite<S>(M_), "model_invalid",

@@ -1,0 +1,37 @@
+// rbhd — the JSON-lines oracle (../shared/spec/INTERFACE.md §4): one request object → one answer
+// object, for every op and scalar. The command line (src/cli/main.cpp) is a thin shell around it.
+#pragma once
+
+#include "rbhd/io/model_file.hpp"
+
+#include <memory>
+#include <nlohmann/json.hpp>
+
+namespace rbhd {
+
+/// Answers requests about one model; converts the model to each scalar once, on first use.
+class Oracle {
+ public:
+  explicit Oracle(ModelSpec spec);
+  ~Oracle();
+  Oracle(const Oracle&) = delete;
+  Oracle& operator=(const Oracle&) = delete;
+
+  /// The answer to one request: {"ok": true, …} or {"ok": false, "error": {code, message}}, with the
+  /// request's "id" echoed. Never throws for a bad request.
+  nlohmann::json answer(const nlohmann::json& request);
+  /// The same for one line of text (a malformed line is a parse_error answer).
+  nlohmann::json answer_line(const std::string& line);
+
+  const ModelSpec& spec() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Whether an error code means "this query could not be answered" (exit code 1) rather than a usage
+/// or model error (exit code 2).
+bool is_query_error(const std::string& code);
+
+}  // namespace rbhd

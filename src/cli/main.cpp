@@ -1,0 +1,178 @@
+// rbhd — the command line (../shared/spec/INTERFACE.md §3): `rbhd <command> MODEL.json [options]`.
+// Every command builds one oracle request (INTERFACE.md §4) and prints its answer, as text for
+// people (the chapter's notation: modes as "12", Γ as pairs) or, with --json, the JSON line.
+#include "rbhd/io/oracle.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <sstream>
+
+using json = nlohmann::json;
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> r;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) r.push_back(item);
+  return r;
+}
+
+json mode_names(const std::string& s) {
+  json a = json::array();
+  if (s == "{}" || s.empty()) return a;
+  for (const auto& n : split(s)) a.push_back(n);
+  return a;
+}
+
+json numbers(const std::string& s) {
+  json a = json::array();
+  for (const auto& n : split(s)) a.push_back(n);  // strings: exact in rational
+  return a;
+}
+
+std::string label(const rbhd::ConstraintSet& K, const json& names) {
+  std::vector<std::string> n = names.get<std::vector<std::string>>();
+  return K.label(K.mode(n));
+}
+
+std::string vec_text(const json& a) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + (a[i].is_string() ? a[i].get<std::string>() : a[i].dump());
+  return s + ")";
+}
+
+std::string map_text(const json& o) {
+  std::string s;
+  for (const auto& [k, v] : o.items()) s += (s.empty() ? "" : ", ") + k + " = " + (v.is_string() ? v.get<std::string>() : v.dump());
+  return s.empty() ? "—" : s;
+}
+
+/// The answer for people, in the chapter's notation.
+void print_text(const std::string& op, const json& a, const rbhd::ConstraintSet& K) {
+  std::ostream& o = std::cout;
+  if (op == "modes") {
+    o << "𝒥 = {";
+    for (std::size_t i = 0; i < a["modes"].size(); ++i) o << (i ? ", " : "") << a["modes"][i]["label"].get<std::string>();
+    o << "}  (" << a["count"] << " modes" << (a["exact"].get<bool>() ? ", exact" : "") << ")\n";
+    for (const auto& m : a["modes"]) o << "  " << m["label"].get<std::string>() << ": witness q = " << vec_text(m["witness"]["q"]) << "\n";
+    for (const auto& e : a["excluded"]) o << "  excluded: " << label(K, e["normals"]) << " (Farkas y = " << vec_text(e["farkas"]) << ")\n";
+  } else if (op == "transitions" || op == "achievable") {
+    const json& list = a[op == "transitions" ? "transitions" : "achievable"];
+    o << (op == "transitions" ? "Γ" : "Γ̃") << " (" << a["count"] << " transitions):\n";
+    for (const auto& t : list) {
+      o << "  (" << label(K, t["from"]) << "," << label(K, t["to"]) << ")";
+      if (t.contains("case"))
+        o << "  " << t["case"].get<std::string>() << ", witness q = " << vec_text(t["witness"]["q"])
+          << ", qd = " << vec_text(t["witness"]["qd"]);
+      o << "\n";
+    }
+  } else if (op == "domain") {
+    o << (a["in_domain"].get<bool>() ? "in the domain\n" : "not in the domain:\n");
+    for (const auto& v : a["violations"])
+      o << "  " << v["kind"].get<std::string>() << " of " << v["constraint"].get<std::string>() << " = "
+        << (v["value"].is_string() ? v["value"].get<std::string>() : v["value"].dump()) << "\n";
+  } else if (op == "flow") {
+    o << "q̈ = " << vec_text(a["qdd"]) << "\nλ: " << map_text(a["lambda"]) << "\nU(λ): " << map_text(a["U"])
+      << "\nslip: " << map_text(a["slip"]) << "\nmotion unique: " << a["motion_unique"] << ", force unique: " << a["force_unique"] << "\n";
+  } else if (op == "reset") {
+    o << "q = " << vec_text(a["q"]) << "\nqd⁺ = " << vec_text(a["qd"]) << "\nP̂: " << map_text(a["impulse"])
+      << "\nmotion unique: " << a["motion_unique"] << ", force unique: " << a["force_unique"] << "\n";
+  } else if (op == "guard") {
+    const bool iv = a["case"] == "impulsive";
+    o << a["case"].get<std::string>() << ", scope {" << label(K, a["scope"]) << "}\nadmissible ("
+      << a["admissible"].size() << "):\n";
+    for (const auto& c : a["admissible"])
+      o << "  " << label(K, c["mode"]) << (c["slip"].empty() ? "" : " slip " + map_text(c["slip"])) << ": "
+        << (iv ? "P̂: " : "λ: ") << map_text(c[iv ? "impulse" : "lambda"]) << (iv ? ", qd⁺ = " : ", q̈ = ")
+        << vec_text(c[iv ? "qd_plus" : "qdd"]) << (c["force_unique"].get<bool>() ? "" : " (force not unique)") << "\n";
+    if (a["admissible"].empty()) o << "  none: no admissible mode (inconsistent)\n";
+    o << "stays: " << (a["stays"].get<bool>() ? "yes" : "no") << ", outlet: " << (a["outlet"].get<bool>() ? "yes" : "no") << "\n";
+  } else if (op == "check") {
+    o << (a["valid"].get<bool>() ? "valid" : "invalid") << (a["polyhedral"].get<bool>() ? " (polyhedral: exact answers)" : "") << "\n";
+    for (const auto& p : a["problems"]) o << "  " << p["code"].get<std::string>() << ": " << p["message"].get<std::string>() << "\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rbhd — rigid-body hybrid dynamics with plastic impact: the oracle"};
+  app.require_subcommand(1);
+  std::string model_path, scalar = "double", mode, from, to, q, qd, u, t;
+  std::vector<std::string> params;
+  bool as_json = false;
+  const auto common = [&](CLI::App* c) {
+    c->add_option("model", model_path, "model file (JSON)")->required();
+    c->add_option("--scalar", scalar, "double, mp50, mp100 or rational")->check(CLI::IsMember({"double", "mp50", "mp100", "rational"}));
+    c->add_option("--param", params, "override a parameter: name=value");
+    c->add_flag("--json", as_json, "print the JSON-lines answer");
+  };
+  const auto state = [&](CLI::App* c) {
+    c->add_option("--q", q, "configuration, comma-separated")->required();
+    c->add_option("--qd", qd, "velocity, comma-separated")->required();
+  };
+  const auto input = [&](CLI::App* c) {
+    c->add_option("--u", u, "input, comma-separated");
+    c->add_option("--t", t, "time");
+  };
+  for (const char* name : {"modes", "transitions", "check", "query"}) common(app.add_subcommand(name, name));
+  auto* ach = app.add_subcommand("achievable", "achievable transitions Γ̃");
+  common(ach), input(ach);
+  for (const char* name : {"domain", "flow", "guard"}) {
+    auto* c = app.add_subcommand(name, name);
+    common(c), state(c), c->add_option("--mode", mode, "mode: constraint names, comma-separated, {} for none")->required();
+    if (std::string(name) != "domain") input(c);
+  }
+  auto* rst = app.add_subcommand("reset", "reset R_{I,J}");
+  common(rst), state(rst);
+  rst->add_option("--from", from)->required();
+  rst->add_option("--to", to)->required();
+  CLI11_PARSE(app, argc, argv);
+  const std::string op = app.get_subcommands().front()->get_name();
+
+  std::map<std::string, std::string> overrides;
+  for (const auto& p : params) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos) {
+      std::cerr << "rbhd: --param needs name=value, got '" << p << "'\n";
+      return 2;
+    }
+    overrides[p.substr(0, eq)] = p.substr(eq + 1);
+  }
+  std::optional<rbhd::Oracle> oracle;
+  try {
+    oracle.emplace(rbhd::load_model(model_path, overrides));
+  } catch (const rbhd::Error& e) {
+    std::cerr << "rbhd: " << e.code() << ": " << e.what() << "\n";
+    return 2;
+  }
+  if (op == "query") {  // one answer line per request line, in order; a bad line never stops the stream
+    std::string line;
+    while (std::getline(std::cin, line)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      std::cout << oracle->answer_line(line).dump() << "\n" << std::flush;
+    }
+    return 0;
+  }
+  json req{{"op", op}, {"scalar", scalar}};
+  if (!mode.empty()) req["mode"] = mode_names(mode);
+  if (!from.empty()) req["from"] = mode_names(from);
+  if (!to.empty()) req["to"] = mode_names(to);
+  if (!q.empty()) req["q"] = numbers(q);
+  if (!qd.empty()) req["qd"] = numbers(qd);
+  if (!u.empty()) req["u"] = numbers(u);
+  if (!t.empty()) req["t"] = t;
+  const json a = oracle->answer(req);
+  if (as_json) {
+    std::cout << a.dump() << "\n";
+  } else if (a["ok"].get<bool>()) {
+    print_text(op, a, oracle->spec().K);
+  } else {
+    std::cerr << "rbhd: " << a["error"]["code"].get<std::string>() << ": " << a["error"]["message"].get<std::string>() << "\n";
+  }
+  if (a["ok"].get<bool>()) return 0;
+  return rbhd::is_query_error(a["error"]["code"].get<std::string>()) ? 1 : 2;
+}

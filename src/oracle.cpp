@@ -1,0 +1,296 @@
+#include "rbhd/io/oracle.hpp"
+
+#include "rbhd/io/expression_model.hpp"
+#include "rbhd/rbhd.hpp"
+
+#include <optional>
+#include <tuple>
+
+namespace rbhd {
+
+using json = nlohmann::json;
+
+bool is_query_error(const std::string& code) {
+  return code != "parse_error" && code != "model_invalid" && code != "usage";
+}
+
+namespace {
+
+template <class S> json number(const S& x) {
+  if constexpr (std::is_same_v<S, double>) return json(x);
+  else return json(to_string(x));
+}
+template <class S> json numbers(const Vec<S>& v) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(number(v[i]));
+  return a;
+}
+json names(const ConstraintSet& K, Mode I) { return json(K.names(I)); }
+template <class S> json by_name(const ConstraintSet& K, Mode J, const Vec<S>& values) {
+  json o = json::object();
+  const auto rows = J.indices();
+  for (std::size_t r = 0; r < rows.size(); ++r) o[K[rows[r]].name] = number(values[static_cast<Eigen::Index>(r)]);
+  return o;
+}
+json slips(const ConstraintSet& K, const Slip& s) {
+  json o = json::object();
+  for (const auto& [i, sign] : s) o[K[i].name] = sign;
+  return o;
+}
+
+std::string text_of(const json& j, const std::string& field) {
+  if (j.is_string()) return j.get<std::string>();
+  if (j.is_number()) return j.dump();
+  throw Error("not_a_number", field + " must be a number or a string, got " + std::string(j.type_name()));
+}
+
+template <class S> Vec<S> vector_of(const json& req, const char* key, Eigen::Index size, bool optional) {
+  if (!req.contains(key)) {
+    RBHD_THROW_UNLESS(optional, "dimension_mismatch", "the request needs \"" << key << "\" with " << size << " entries");
+    return Vec<S>::Zero(size);
+  }
+  const json& a = req[key];
+  RBHD_THROW_UNLESS(a.is_array(), "dimension_mismatch", "\"" << key << "\" must be an array");
+  RBHD_THROW_UNLESS(static_cast<Eigen::Index>(a.size()) == size, "dimension_mismatch",
+                    "\"" << key << "\" has " << a.size() << " entries, the model needs " << size);
+  Vec<S> v(size);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string field = std::string(key) + "[" + std::to_string(i) + "]";
+    try {
+      v[static_cast<Eigen::Index>(i)] = parse_scalar<S>(text_of(a[i], field));
+    } catch (const Error& e) {
+      throw Error("not_a_number", field + ": " + e.what());
+    }
+  }
+  return v;
+}
+
+Mode mode_of(const ConstraintSet& K, const json& req, const char* key) {
+  RBHD_THROW_UNLESS(req.contains(key), "not_a_mode", "the request needs \"" << key << "\", an array of constraint names");
+  const json& a = req[key];
+  RBHD_THROW_UNLESS(a.is_array(), "not_a_mode", "\"" << key << "\" must be an array of constraint names");
+  std::vector<std::string> n;
+  for (const auto& x : a) {
+    RBHD_THROW_UNLESS(x.is_string(), "not_a_mode", "\"" << key << "\" must hold constraint names");
+    n.push_back(x.get<std::string>());
+  }
+  Mode I;
+  for (const auto& name : n) I = I.with(K.index(name));  // names only: labels are for people
+  return I;
+}
+
+Slip slip_of(const ConstraintSet& K, const json& req) {
+  Slip s;
+  if (!req.contains("slip")) return s;
+  RBHD_THROW_UNLESS(req["slip"].is_object(), "slip_required", "\"slip\" must be an object {name: ±1}");
+  for (const auto& [name, value] : req["slip"].items()) {
+    RBHD_THROW_UNLESS(value.is_number_integer() && (value.get<int>() == 1 || value.get<int>() == -1), "slip_required",
+                      "slip of '" << name << "' must be 1 or -1");
+    const std::size_t i = K.index(name);
+    RBHD_THROW_UNLESS(!K.is_normal(i), "slip_required", "'" << name << "' is a normal constraint; only tangential rows slip");
+    s[i] = value.get<int>();
+  }
+  return s;
+}
+
+template <class S> struct Models {
+  std::optional<PolyhedralModel<S>> polyhedral;
+  std::optional<ExpressionModel<S>> expressions;
+  std::optional<ModeSet<S>> modes;
+};
+
+}  // namespace
+
+struct Oracle::Impl {
+  ModelSpec spec;
+  std::tuple<Models<double>, Models<mp50>, Models<mp100>, Models<rational>> models;
+
+  template <class S> Models<S>& get() {
+    Models<S>& m = std::get<Models<S>>(models);
+    if (!m.polyhedral && !m.expressions) {
+      if (spec.polyhedral()) m.polyhedral.emplace(polyhedral_model<S>(spec));
+      else m.expressions.emplace(spec);
+    }
+    return m;
+  }
+
+  template <class S> const PolyhedralModel<S>& polyhedral(const std::string& op) {
+    Models<S>& m = get<S>();
+    RBHD_THROW_UNLESS(m.polyhedral.has_value(), "not_supported",
+                      op << ": this model is not polyhedral (its mass, gaps or forces vary with the state); "
+                            "mode witnesses for nonlinear gaps are not implemented yet");
+    return *m.polyhedral;
+  }
+
+  /// Calls f(model) with the model of S, polyhedral or not.
+  template <class S, class F> json with_model(F&& f) {
+    Models<S>& m = get<S>();
+    return m.polyhedral ? f(*m.polyhedral) : f(*m.expressions);
+  }
+
+  template <class S> json answer(const std::string& op, const json& req) {
+    const ConstraintSet& K = spec.K;
+    const Eigen::Index n = spec.n();
+    const auto x = [&] { return State<S>{vector_of<S>(req, "q", n, false), vector_of<S>(req, "qd", n, false)}; };
+    const auto in = [&] {
+      Input<S> i;
+      if (req.contains("t")) i.t = parse_scalar<S>(text_of(req["t"], "t"));
+      i.u = vector_of<S>(req, "u", spec.p(), true);
+      return i;
+    };
+    json r;
+    if (op == "modes") {
+      Models<S>& m = get<S>();
+      if (!m.modes) m.modes = modes(polyhedral<S>(op));
+      r["modes"] = json::array();
+      for (const auto& w : m.modes->modes)
+        r["modes"].push_back({{"mode", names(K, w.mode)}, {"label", K.label(w.mode)}, {"witness", {{"q", numbers(w.q)}}}});
+      r["excluded"] = json::array();
+      for (const auto& e : m.modes->excluded)
+        r["excluded"].push_back({{"normals", names(K, e.normals)}, {"farkas", numbers(e.farkas)}});
+      r["count"] = m.modes->modes.size();
+      r["exact"] = m.modes->exact;
+    } else if (op == "transitions") {
+      Models<S>& m = get<S>();
+      if (!m.modes) m.modes = modes(polyhedral<S>(op));
+      const auto G = transitions(m.modes->list());
+      r["transitions"] = json::array();
+      for (const auto& t : G) r["transitions"].push_back({{"from", names(K, t.from)}, {"to", names(K, t.to)}});
+      r["count"] = G.size();
+    } else if (op == "achievable") {
+      const auto A = achievable(polyhedral<S>(op), in());
+      r["achievable"] = json::array();
+      for (const auto& t : A.transitions)
+        r["achievable"].push_back({{"from", names(K, t.from)}, {"to", names(K, t.to)},
+                                   {"case", t.kind == Case::impulsive ? "impulsive" : "non-impulsive"},
+                                   {"witness", {{"q", numbers(t.q)}, {"qd", numbers(t.qd)}}}});
+      r["count"] = A.transitions.size();
+      r["exact"] = A.exact;
+    } else if (op == "domain") {
+      const Mode I = mode_of(K, req, "mode");
+      return with_model<S>([&](const auto& model) {
+        const auto d = domain(model, I, x());
+        json o{{"in_domain", d.in_domain}, {"violations", json::array()}};
+        for (const auto& v : d.violations)
+          o["violations"].push_back({{"constraint", K[v.constraint].name},
+                                     {"kind", v.kind == DomainViolation<S>::Kind::gap ? "gap" : "velocity"},
+                                     {"value", number(v.value)}});
+        return o;
+      });
+    } else if (op == "flow") {
+      const Mode I = mode_of(K, req, "mode");
+      const Slip s = slip_of(K, req);
+      return with_model<S>([&](const auto& model) {
+        const auto f = flow(model, I, x(), in(), s);
+        return json{{"qdd", numbers(f.qdd)},          {"lambda", by_name(K, I, f.lambda)},
+                    {"U", by_name(K, I, f.U)},        {"slip", slips(K, f.slip)},
+                    {"motion_unique", f.motion_unique}, {"force_unique", f.force_unique}};
+      });
+    } else if (op == "reset") {
+      const Mode I = mode_of(K, req, "from"), J = mode_of(K, req, "to");
+      const Slip s = slip_of(K, req);
+      return with_model<S>([&](const auto& model) {
+        const auto R = reset(model, I, J, x(), s);
+        return json{{"q", numbers(R.q)},           {"qd", numbers(R.qd)},
+                    {"impulse", by_name(K, J, R.impulse)}, {"slip", slips(K, R.slip)},
+                    {"motion_unique", R.motion_unique}, {"force_unique", R.force_unique}};
+      });
+    } else if (op == "guard") {
+      const Mode I = mode_of(K, req, "mode");
+      return with_model<S>([&](const auto& model) {
+        const auto g = guard(model, I, x(), in());
+        const bool iv = g.kind == Case::impulsive;
+        json o{{"in_domain", true}, {"case", iv ? "impulsive" : "non-impulsive"}, {"scope", names(K, g.scope)},
+               {"touching", names(K, g.touching)}, {"admissible", json::array()}, {"stays", g.stays},
+               {"next", json::array()}, {"outlet", g.outlet}, {"trend_order", g.trend_order}};
+        for (const auto& c : g.admissible)
+          o["admissible"].push_back({{"mode", names(K, c.mode)}, {"slip", slips(K, c.slip)},
+                                     {iv ? "impulse" : "lambda", by_name(K, c.mode, c.force)},
+                                     {iv ? "qd_plus" : "qdd", numbers(c.motion)},
+                                     {"motion_unique", c.motion_unique}, {"force_unique", c.force_unique},
+                                     {"margin", c.margin ? number(*c.margin) : json()}});
+        for (Mode J : g.next) o["next"].push_back(names(K, J));
+        return o;
+      });
+    } else if (op == "check") {
+      r = check<S>();
+    } else {
+      throw Error("unknown_op", "unknown op '" + op + "' (modes, transitions, achievable, domain, flow, reset, guard, check)");
+    }
+    return r;
+  }
+
+  /// Model validation: M symmetric positive definite at sample configurations (q = 0 and the corners
+  /// and centre of the configuration box), and the polyhedral structure.
+  template <class S> json check() {
+    json problems = json::array();
+    std::vector<Vec<S>> samples{Vec<S>::Zero(spec.n())};
+    if (!spec.configuration_box.empty()) {
+      Vec<S> lo = Vec<S>::Zero(spec.n()), hi = lo;
+      for (Eigen::Index i = 0; i < spec.n(); ++i) {
+        auto it = spec.configuration_box.find(spec.coordinates[static_cast<std::size_t>(i)]);
+        if (it == spec.configuration_box.end()) continue;
+        lo[i] = parse_scalar<S>(it->second.first);
+        hi[i] = parse_scalar<S>(it->second.second);
+        if (!(lo[i] < hi[i])) problems.push_back({{"code", "model_invalid"}, {"message", "configuration_box." + spec.coordinates[static_cast<std::size_t>(i)] + " is empty"}});
+      }
+      samples.push_back((lo + hi) / S(2));
+      for (std::uint64_t c = 0; c < (std::uint64_t{1} << std::min<Eigen::Index>(spec.n(), 10)); ++c) {
+        Vec<S> q(spec.n());
+        for (Eigen::Index i = 0; i < spec.n(); ++i) q[i] = ((c >> i) & 1u) ? hi[i] : lo[i];
+        samples.push_back(q);
+      }
+    }
+    const ExpressionModel<S> e(spec);
+    for (const auto& q : samples) {
+      const Mat<S> M = e.mass(q);
+      if (!is_symmetric_positive_definite<S>(M)) {
+        std::string where;
+        for (Eigen::Index i = 0; i < q.size(); ++i) where += (i ? ", " : "") + to_string<S>(q[i]);
+        problems.push_back({{"code", "model_invalid"}, {"message", "mass matrix is not symmetric positive definite at q = (" + where + ")"}});
+      }
+    }
+    return json{{"valid", problems.empty()}, {"problems", problems}, {"polyhedral", spec.polyhedral()}};
+  }
+};
+
+Oracle::Oracle(ModelSpec spec) : impl_(std::make_unique<Impl>()) { impl_->spec = std::move(spec); }
+Oracle::~Oracle() = default;
+const ModelSpec& Oracle::spec() const { return impl_->spec; }
+
+json Oracle::answer(const json& request) {
+  json id = request.is_object() && request.contains("id") ? request["id"] : json();
+  json out;
+  try {
+    RBHD_THROW_UNLESS(request.is_object(), "parse_error", "a request is a JSON object");
+    RBHD_THROW_UNLESS(request.contains("op") && request["op"].is_string(), "unknown_op", "the request needs \"op\"");
+    const std::string op = request["op"].get<std::string>();
+    const std::string scalar = request.value("scalar", std::string("double"));
+    if (scalar == "double") out = impl_->answer<double>(op, request);
+    else if (scalar == "mp50") out = impl_->answer<mp50>(op, request);
+    else if (scalar == "mp100") out = impl_->answer<mp100>(op, request);
+    else if (scalar == "rational") out = impl_->answer<rational>(op, request);
+    else throw Error("usage", "unknown scalar '" + scalar + "' (double, mp50, mp100, rational)");
+    out["ok"] = true;
+  } catch (const Error& e) {
+    out = json{{"ok", false}, {"error", {{"code", e.code()}, {"message", e.what()}}}};
+  } catch (const json::exception& e) {
+    out = json{{"ok", false}, {"error", {{"code", "parse_error"}, {"message", e.what()}}}};
+  } catch (const std::exception& e) {  // an internal invariant: report it, keep the stream going
+    out = json{{"ok", false}, {"error", {{"code", "internal_error"}, {"message", e.what()}}}};
+  }
+  if (!id.is_null()) out["id"] = id;
+  return out;
+}
+
+json Oracle::answer_line(const std::string& line) {
+  json request;
+  try {
+    request = json::parse(line);
+  } catch (const json::parse_error& e) {
+    return json{{"ok", false}, {"error", {{"code", "parse_error"}, {"message", std::string("malformed JSON: ") + e.what()}}}};
+  }
+  return answer(request);
+}
+
+}  // namespace rbhd
