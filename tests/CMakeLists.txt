@@ -28,6 +28,12 @@ target_compile_options(rbhd_properties PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_properties DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=1000 seed=20261213")
 
+add_executable(rbhd_io_tests test_io.cpp)
+target_link_libraries(rbhd_io_tests PRIVATE rbhd_testing rbhd_io)
+target_compile_definitions(rbhd_io_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
+target_compile_options(rbhd_io_tests PRIVATE ${RBHD_WARNINGS})
+gtest_discover_tests(rbhd_io_tests DISCOVERY_TIMEOUT 60)
+
 # The walkthrough runs as a test, and the packaging test builds a consumer of the installed tree.
 add_test(NAME walkthrough COMMAND chapter_walkthrough)
 set_tests_properties(walkthrough PROPERTIES PASS_REGULAR_EXPRESSION "Practice problem 2")
@@ -35,3 +41,21 @@ add_test(NAME package_find_package
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
 set_tests_properties(package_find_package PROPERTIES TIMEOUT 600)
+
+# Golden command-line outputs for the chapter (text for people, JSON for programs) and exit codes.
+set(chapter ${PROJECT_SOURCE_DIR}/examples/models/chapter.json)
+function(rbhd_cli_test name args)
+  add_test(NAME cli_${name} COMMAND ${CMAKE_COMMAND} -DRBHD=$<TARGET_FILE:rbhd_cli> "-DARGS=${args}" ${ARGN}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run.cmake)
+endfunction()
+set(golden ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+rbhd_cli_test(modes "modes ${chapter} --scalar rational" -DGOLDEN=${golden}/chapter_modes.txt)
+rbhd_cli_test(modes_json "modes ${chapter} --scalar rational --json" -DGOLDEN=${golden}/chapter_modes.json)
+rbhd_cli_test(transitions "transitions ${chapter}" -DGOLDEN=${golden}/chapter_transitions.txt)
+rbhd_cli_test(achievable "achievable ${chapter} --u 0,-10 --scalar rational" -DGOLDEN=${golden}/chapter_achievable_gravity.txt)
+rbhd_cli_test(guard "guard ${chapter} --mode 1 --q -1,1 --qd -5,0 --scalar rational" -DGOLDEN=${golden}/chapter_guard_1_4.txt)
+rbhd_cli_test(guard_json "guard ${chapter} --mode 1 --q -1,1 --qd -5,0 --scalar rational --json" -DGOLDEN=${golden}/chapter_guard_1_4.json)
+rbhd_cli_test(reset "reset ${chapter} --from 1 --to 4 --q -1,1 --qd -5,0 --scalar rational" -DGOLDEN=${golden}/chapter_reset_1_4.txt)
+rbhd_cli_test(outside_domain "flow ${chapter} --mode 1 --q 0,0 --qd 0,0" -DEXPECT_RC=1 "-DSTDERR_MATCH=state_not_in_domain")
+rbhd_cli_test(missing_model "modes ${CMAKE_CURRENT_SOURCE_DIR}/golden/no_such_model.json" -DEXPECT_RC=2 "-DSTDERR_MATCH=cannot read")
+rbhd_cli_test(bad_scalar "modes ${chapter} --scalar quad" -DEXPECT_RC=2)

@@ -130,7 +130,11 @@ int main(int argc, char** argv) {
   common(rst), state(rst);
   rst->add_option("--from", from)->required();
   rst->add_option("--to", to)->required();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help succeeds; every usage error is exit code 2
+  }
   const std::string op = app.get_subcommands().front()->get_name();
 
   std::map<std::string, std::string> overrides;

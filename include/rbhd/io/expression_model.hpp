@@ -74,6 +74,7 @@ template <class S> class ExpressionModel {
     }
     return c;
   }
+  S potential(const Vec<S>& q) const { return spec_.potential.template evaluate<S>(at(q, zero(), zero_u(), S(0))); }
   Vec<S> potential_force(const Vec<S>& q) const {
     Vec<S> N(n());
     for (Eigen::Index j = 0; j < n(); ++j) N[j] = along(spec_.potential, q, unit(j)).d;

@@ -1,0 +1,209 @@
+// Model files, expression models and the oracle (INTERFACE.md): chapter.json answers exactly as the
+// C++ polyhedral model; AD against central differences; Coriolis against hand-derived formulas; bad
+// input gives coded errors and never stops a query stream.
+#include "testing.hpp"
+
+#include "rbhd/io/expression_model.hpp"
+#include "rbhd/io/oracle.hpp"
+
+#ifndef RBHD_MODELS
+#error "RBHD_MODELS must name examples/models"
+#endif
+
+namespace rbhd::testing {
+namespace {
+
+using json = nlohmann::json;
+
+std::string model_path(const std::string& name) { return std::string(RBHD_MODELS) + "/" + name; }
+
+json ask(Oracle& o, const std::string& line) { return o.answer_line(line); }
+
+TEST(ModelFile, ChapterJsonIsPolyhedralAndMatchesTheCppModel) {
+  const ModelSpec spec = load_model(model_path("chapter.json"), {{"m", "3/2"}});
+  ASSERT_TRUE(spec.polyhedral());
+  const auto file = polyhedral_model<rational>(spec);
+  const auto cpp = chapter_example<rational>(rational(3, 2));
+  EXPECT_EQ(file.mass(Vec<rational>::Zero(2)), cpp.mass(Vec<rational>::Zero(2)));
+  EXPECT_EQ(file.gap_matrix(), cpp.gap_matrix());
+  EXPECT_EQ(file.gap_offsets(), cpp.gap_offsets());
+  EXPECT_EQ(file.input_matrix(), cpp.input_matrix());
+  // Every component through the oracle equals the library on the C++ model, exactly.
+  Oracle o(spec);
+  const json modes = ask(o, R"({"op":"modes","scalar":"rational"})");
+  ASSERT_TRUE(modes["ok"].get<bool>()) << modes.dump();
+  const auto J = rbhd::modes(cpp);
+  ASSERT_EQ(modes["count"].get<std::size_t>(), J.modes.size());
+  for (std::size_t i = 0; i < J.modes.size(); ++i) {
+    EXPECT_EQ(modes["modes"][i]["label"].get<std::string>(), cpp.constraints().label(J.modes[i].mode));
+    EXPECT_EQ(modes["modes"][i]["witness"]["q"][0].get<std::string>(), to_string(J.modes[i].q[0]));
+  }
+  EXPECT_EQ(ask(o, R"({"op":"transitions"})")["count"].get<int>(), 40);
+  const json A = ask(o, R"({"op":"achievable","scalar":"rational","u":["0","-15"]})");
+  EXPECT_EQ(A["count"].get<int>(), static_cast<int>(achievable(cpp, Input<rational>{0, vec<rational>({"0", "-15"})}).transitions.size()));
+  EXPECT_TRUE(A["exact"].get<bool>());
+  const json f = ask(o, R"({"op":"flow","scalar":"rational","mode":["2"],"q":["3/2","0"],"qd":["1","2"],"u":["2","-5/3"]})");
+  const auto F = flow(cpp, cpp.constraints().mode({"2"}), state<rational>({"3/2", "0"}, {"1", "2"}), input<rational>({"2", "-5/3"}));
+  EXPECT_EQ(f["qdd"][0].get<std::string>(), to_string(F.qdd[0]));
+  EXPECT_EQ(f["qdd"][1].get<std::string>(), to_string(F.qdd[1]));
+  EXPECT_EQ(f["lambda"]["2"].get<std::string>(), to_string(F.lambda[0]));
+  const json r = ask(o, R"({"op":"reset","scalar":"rational","from":["1"],"to":["4"],"q":["-1","1"],"qd":["-5","0"]})");
+  EXPECT_EQ(r["qd"], json({"-1", "-2"}));
+  EXPECT_EQ(r["impulse"]["4"].get<std::string>(), "3");  // P̂_4 = −2 m ẋ/5 with m = 3/2
+  const json g = ask(o, R"({"op":"guard","scalar":"rational","mode":["1"],"q":["-1","1"],"qd":["-5","0"],"id":7})");
+  EXPECT_EQ(g["id"], 7);
+  EXPECT_EQ(g["case"], "impulsive");
+  ASSERT_EQ(g["admissible"].size(), 1u);
+  EXPECT_EQ(g["admissible"][0]["mode"], json({"4"}));
+  EXPECT_EQ(g["next"], json({json({"4"})}));
+  EXPECT_EQ(g["trend_order"], 0);
+  const json d = ask(o, R"({"op":"domain","mode":["1","2"],"q":[2,1],"qd":[1,0]})");
+  EXPECT_FALSE(d["in_domain"].get<bool>());
+  EXPECT_EQ(d["violations"][0]["constraint"], "2");
+  EXPECT_EQ(d["violations"][0]["kind"], "velocity");
+}
+
+TEST(ModelFile, DoubleOutputRoundTripsAndDecimalsAreExactInRational) {
+  Oracle o(load_model(model_path("floor_friction.json"), {{"mu", "0.1"}}));
+  const json g = ask(o, R"({"op":"guard","scalar":"rational","mode":["floor"],"q":[0,0],"qd":[0,0],"u":["0.1","-1"]})");
+  ASSERT_TRUE(g["ok"].get<bool>()) << g.dump();
+  EXPECT_EQ(g["admissible"][0]["mode"], json({"floor", "slide"}));  // |u_x| = μ(−u_y) exactly: sticks
+  const json gd = ask(o, R"({"op":"flow","mode":["floor"],"q":[0,0],"qd":[1,0],"u":[1,-1]})");
+  EXPECT_EQ(gd["qdd"][0].get<double>(), 0.9);  // u_x − μ(−u_y) in double, shortest round-trip
+}
+
+TEST(ModelFile, BadInputGivesCodedErrorsAndTheStreamGoesOn) {
+  const auto code = [](const std::string& text) {
+    try {
+      parse_model(text, "m.json");
+    } catch (const Error& e) {
+      return e.code() + ": " + e.what();
+    }
+    return std::string("no error");
+  };
+  const std::string base = R"("coordinates":["x"],"mass_matrix":[["1"]],"constraints":[{"name":"a","gap":"x"}])";
+  EXPECT_EQ(code("{" + base + ",").rfind("parse_error: m.json: malformed JSON", 0), 0u);
+  EXPECT_EQ(code("{" + base + R"(,"colour":1})"), "model_invalid: m.json: colour: unknown field");
+  EXPECT_EQ(code(R"({"coordinates":["x"],"mass_matrix":[["1"]],"constraints":[{"name":"a","gap":"x +"}]})"),
+            "parse_error: m.json: constraints[0].gap: expected a number, a name or '(' at position 4 in 'x +'");
+  EXPECT_EQ(code(R"({"coordinates":["x"],"mass_matrix":[["1"]],"constraints":[{"name":"a","gap":"z"}]})").rfind("unknown_name", 0), 0u);
+  EXPECT_EQ(code(R"({"coordinates":["x"],"mass_matrix":[["1","0"]],"constraints":[{"name":"a","gap":"x"}]})"),
+            "dimension_mismatch: m.json: mass_matrix[0]: must have 1 entries");
+  EXPECT_EQ(code(R"({"coordinates":["x"],"mass_matrix":[["x_dot"]],"constraints":[{"name":"a","gap":"x"}]})"),
+            "model_invalid: m.json: mass_matrix[0][0]: may depend only on the coordinates and parameters");
+  EXPECT_EQ(code(R"({"coordinates":["x"],"mass_matrix":[["1"]],"constraints":[{"name":"t1","tangent_of":"b","row":["1"]}]})")
+                .rfind("unknown_constraint", 0), 0u);
+  EXPECT_EQ(code(R"({"coordinates":["x"],"parameters":{"m":"1/0"},"mass_matrix":[["m"]],"constraints":[{"name":"a","gap":"x"}]})")
+                .rfind("not_a_number", 0), 0u);
+  // A query stream: each bad line gets its error, the good ones their answers, in order.
+  Oracle o(load_model(model_path("chapter.json")));
+  const std::vector<std::pair<std::string, std::string>> lines = {
+      {"{not json", "parse_error"},
+      {R"({"op":"fly"})", "unknown_op"},
+      {R"({"op":"flow","mode":["9"],"q":[0,0],"qd":[0,0]})", "unknown_constraint"},
+      {R"({"op":"flow","mode":["1"],"q":[0],"qd":[0,0]})", "dimension_mismatch"},
+      {R"({"op":"flow","mode":["1"],"q":["nan",0],"qd":[0,0]})", "not_a_number"},
+      {R"({"op":"flow","mode":["1"],"q":[0,0],"qd":[0,0]})", "state_not_in_domain"},
+      {R"({"op":"guard","mode":["1","3"],"q":[0,1],"qd":[0,0]})", "state_not_in_domain"},
+      {R"({"op":"transitions"})", ""}};
+  for (const auto& [line, expected] : lines) {
+    const json a = o.answer_line(line);
+    if (expected.empty()) {
+      EXPECT_TRUE(a["ok"].get<bool>()) << line;
+    } else {
+      EXPECT_EQ(a["error"]["code"], expected) << line << " → " << a.dump();
+    }
+  }
+  // A non-SPD mass matrix is named with its configuration.
+  Oracle bad(parse_model(R"({"coordinates":["x"],"mass_matrix":[["x"]],"constraints":[{"name":"a","gap":"x + 1"}]})", "bad.json"));
+  const json a = bad.answer_line(R"({"op":"flow","mode":[],"q":["-1/2"],"qd":[0]})");
+  EXPECT_EQ(a["error"]["code"], "model_invalid");
+  const json c = bad.answer_line(R"({"op":"check"})");  // no box: only q = 0 is sampled, where M = 0
+  EXPECT_EQ(c["valid"], false);
+  EXPECT_EQ(c["problems"][0]["message"], "mass matrix is not symmetric positive definite at q = (0)");
+  // Transcendental functions in rational name the scalar to use.
+  Oracle arm(load_model(model_path("two_link_arm.json")));
+  EXPECT_EQ(arm.answer_line(R"({"op":"flow","scalar":"rational","mode":[],"q":[0,1],"qd":[0,0]})")["error"]["code"], "not_exact");
+  EXPECT_EQ(arm.answer_line(R"({"op":"modes"})")["error"]["code"], "not_supported");
+}
+
+/// Central differences in mp100 with step h: (f(x + h e_j) − f(x − h e_j)) / 2h.
+template <class F> Vec<mp100> central(F&& f, const Vec<mp100>& x, Eigen::Index j, const mp100& h) {
+  Vec<mp100> e = Vec<mp100>::Zero(x.size());
+  e[j] = h;
+  return (f(Vec<mp100>(x + e)) - f(Vec<mp100>(x - e))) / (2 * h);
+}
+
+TEST(ExpressionModel, DerivativesAgreeWithCentralDifferencesInMp100) {
+  for (const char* file : {"bar.json", "two_link_arm.json", "pendulum_wall.json"}) {
+    const ExpressionModel<mp100> m(load_model(model_path(file)));
+    const Eigen::Index n = m.n();
+    Vec<mp100> q(n), qd(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      q[i] = mp100(i + 1) / 7;
+      qd[i] = mp100(3 - 2 * i) / 5;
+    }
+    const mp100 h("1e-30"), tol("1e-50");  // central differences: error O(h²) = 1e-60 ≪ tol
+    const Mat<mp100> A = m.rows(q);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const Vec<mp100> dg = central([&](const Vec<mp100>& x) { return m.gaps(x); }, q, j, h);
+      for (std::size_t k = 0; k < m.constraints().size(); ++k)
+        if (m.constraints().is_normal(k)) {
+          EXPECT_LT(abs(A(static_cast<Eigen::Index>(k), j) - dg[static_cast<Eigen::Index>(k)]), tol) << file;
+        }
+      const Vec<mp100> dV = central([&](const Vec<mp100>& x) { return Vec<mp100>::Constant(1, m.potential(x)); }, q, j, h);
+      EXPECT_LT(abs(m.potential_force(q)[j] - dV[0]), tol) << file;  // N = ∂V/∂q
+    }
+    // Ȧ qd = d/dt (A(q + t qd)) qd at t = 0.
+    const Vec<mp100> Adot = m.rows_dot_qd(q, qd);
+    const mp100 s("1e-30");
+    const Vec<mp100> fd = (m.rows(Vec<mp100>(q + s * qd)) * qd - m.rows(Vec<mp100>(q - s * qd)) * qd) / (2 * s);
+    for (Eigen::Index k = 0; k < Adot.size(); ++k) EXPECT_LT(abs(Adot[k] - fd[k]), tol) << file << " row " << k;
+    // Energy identity: qdᵀ (Ṁ − 2C) qd = 0, i.e. qdᵀ Ṁ qd = 2 qdᵀ (C qd).
+    const Mat<mp100> Mdot = (m.mass(Vec<mp100>(q + s * qd)) - m.mass(Vec<mp100>(q - s * qd))) / (2 * s);
+    EXPECT_LT(abs(qd.dot(Mdot * qd) - 2 * qd.dot(m.coriolis(q, qd))), tol) << file;
+  }
+}
+
+TEST(ExpressionModel, CoriolisMatchesHandDerivedFormulas) {
+  // Two-link arm with point masses: h = m2 l1 l2 sin q2, C qd = (−h (2 q̇1 q̇2 + q̇2²), h q̇1²).
+  const ExpressionModel<mp50> arm(load_model(model_path("two_link_arm.json"), {{"m2", "3/2"}, {"l1", "2"}, {"l2", "1/2"}}));
+  Vec<mp50> q(2), qd(2);
+  q << mp50("0.3"), mp50("-1.1");
+  qd << mp50("0.7"), mp50("-2");
+  const mp50 h = mp50(3) / 2 * 2 * mp50(1) / 2 * sin(q[1]);
+  const Vec<mp50> c = arm.coriolis(q, qd);
+  EXPECT_TRUE(same<mp50>(c[0], mp50(-h * (2 * qd[0] * qd[1] + qd[1] * qd[1]))));
+  EXPECT_TRUE(same<mp50>(c[1], mp50(h * qd[0] * qd[0])));
+  // The bar's mass matrix is constant: no Coriolis term; gravity N = (0, m g, 0).
+  const ExpressionModel<mp50> bar(load_model(model_path("bar.json")));
+  Vec<mp50> x(3), xd(3);
+  x << mp50(0), mp50("0.4"), mp50("0.3");
+  xd << mp50(1), mp50(-2), mp50(3);
+  EXPECT_TRUE(same<mp50>(bar.coriolis(x, xd), Vec<mp50>(Vec<mp50>::Zero(3))));
+  EXPECT_TRUE(same<mp50>(bar.potential_force(x), Vec<mp50>((Vec<mp50>(3) << 0, mp50("9.81"), 0).finished())));
+}
+
+TEST(ExpressionModel, DoubleAgreesWithMp50OnNonlinearModels) {
+  Oracle o(load_model(model_path("two_link_arm.json")));
+  Oracle b(load_model(model_path("bar.json")));
+  for (const char* req : {R"({"op":"flow","mode":[],"q":["0.5","1"],"qd":["1","-1"],"u":["1","-2"],"scalar":"%"})"}) {
+    std::string a = req, b = req;
+    a.replace(a.find('%'), 1, "double");
+    b.replace(b.find('%'), 1, "mp50");
+    const json x = o.answer_line(a), y = o.answer_line(b);
+    ASSERT_TRUE(x["ok"].get<bool>()) << x.dump();
+    for (int i = 0; i < 2; ++i) {
+      const double hi = std::stod(y["qdd"][i].get<std::string>());
+      EXPECT_NEAR(x["qdd"][i].get<double>(), hi, 1e-12 * std::max(1.0, std::abs(hi)));
+    }
+  }
+  // The bar resting flat on both ends (redundant? no: 2 rows, 3 dof): λ splits m g evenly.
+  const json f = b.answer_line(R"({"op":"flow","mode":["left","right"],"q":[0,0,0],"qd":[0,0,0],"scalar":"mp50"})");
+  ASSERT_TRUE(f["ok"].get<bool>()) << f.dump();
+  EXPECT_EQ(f["lambda"]["left"].get<std::string>(), "4.905");
+  EXPECT_EQ(f["lambda"]["right"].get<std::string>(), "4.905");
+}
+
+}  // namespace
+}  // namespace rbhd::testing
