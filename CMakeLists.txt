@@ -62,6 +62,11 @@ set_target_properties(rbhd_cli PROPERTIES OUTPUT_NAME rbhd)
 target_link_libraries(rbhd_cli PRIVATE rbhd_io CLI11::CLI11)
 target_compile_options(rbhd_cli PRIVATE ${RBHD_WARNINGS})
 
+# Benchmarks (not tests): ./build/rbhd_bench examples/models
+add_executable(rbhd_bench bench/throughput.cpp)
+target_link_libraries(rbhd_bench PRIVATE rbhd_io)
+target_compile_options(rbhd_bench PRIVATE ${RBHD_WARNINGS})
+
 # The chapter walkthrough (README's main command).
 add_executable(chapter_walkthrough examples/01_chapter_walkthrough.cpp)
 target_link_libraries(chapter_walkthrough PRIVATE rbhd)

@@ -153,11 +153,13 @@ int main(int argc, char** argv) {
     std::cerr << "rbhd: " << e.code() << ": " << e.what() << "\n";
     return 2;
   }
-  if (op == "query") {  // one answer line per request line, in order; a bad line never stops the stream
+  if (op == "query") {
+    std::ios::sync_with_stdio(false);  // one answer line per request line, in order; a bad line never stops the stream
     std::string line;
     while (std::getline(std::cin, line)) {
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      std::cout << oracle->answer_line(line).dump() << "\n" << std::flush;
+      std::cout << oracle->answer_line(line).dump() << '\n';
+      if (std::cin.rdbuf()->in_avail() <= 0) std::cout.flush();  // answer at once when the caller waits
     }
     return 0;
   }
