@@ -202,7 +202,8 @@ struct Oracle::Impl {
         const bool iv = g.kind == Case::impulsive;
         json o{{"in_domain", true}, {"case", iv ? "impulsive" : "non-impulsive"}, {"scope", names(K, g.scope)},
                {"touching", names(K, g.touching)}, {"admissible", json::array()}, {"stays", g.stays},
-               {"next", json::array()}, {"outlet", g.outlet}, {"trend_order", g.trend_order}};
+               {"next", json::array()}, {"outlet", g.outlet}, {"trend_order", g.trend_order},
+               {"trend_decided", g.decided}};
         for (const auto& c : g.admissible)
           o["admissible"].push_back({{"mode", names(K, c.mode)}, {"slip", slips(K, c.slip)},
                                      {iv ? "impulse" : "lambda", by_name(K, c.mode, c.force)},
@@ -221,7 +222,8 @@ struct Oracle::Impl {
   }
 
   /// Model validation: M symmetric positive definite at sample configurations (q = 0 and the corners
-  /// and centre of the configuration box), and the polyhedral structure.
+  /// and centre of the configuration box), derived Jacobians against central differences in mp100,
+  /// and the polyhedral structure.
   template <class S> json check() {
     json problems = json::array();
     std::vector<Vec<S>> samples{Vec<S>::Zero(spec.n())};
@@ -248,6 +250,31 @@ struct Oracle::Impl {
         std::string where;
         for (Eigen::Index i = 0; i < q.size(); ++i) where += (i ? ", " : "") + to_string<S>(q[i]);
         problems.push_back({{"code", "model_invalid"}, {"message", "mass matrix is not symmetric positive definite at q = (" + where + ")"}});
+      }
+    }
+    // Derived Jacobians ∂a_k/∂q against central differences in mp100 (h = 1e-30: error O(h²)).
+    const ExpressionModel<mp100> hi(spec);
+    const mp100 h("1e-30"), tolerance("1e-40");
+    for (const auto& q : samples) {
+      const Vec<mp100> x = vec_cast<mp100>(q);
+      Mat<mp100> A;
+      try {
+        A = hi.rows(x);
+      } catch (const Error& e) {
+        problems.push_back({{"code", e.code()}, {"message", e.what()}});
+        continue;
+      }
+      for (Eigen::Index j = 0; j < x.size(); ++j) {
+        Vec<mp100> e = Vec<mp100>::Zero(x.size());
+        e[j] = h;
+        const Vec<mp100> fd = (hi.gaps(Vec<mp100>(x + e)) - hi.gaps(Vec<mp100>(x - e))) / (2 * h);
+        for (std::size_t k = 0; k < spec.K.size(); ++k) {
+          const auto kk = static_cast<Eigen::Index>(k);
+          if (spec.K.is_normal(k) && abs(A(kk, j) - fd[kk]) > tolerance * (1 + abs(fd[kk])))
+            problems.push_back({{"code", "model_invalid"},
+                                {"message", "gap of '" + spec.K[k].name + "': ∂/∂" + spec.coordinates[static_cast<std::size_t>(j)] +
+                                                " by AD differs from central differences at a sample point"}});
+        }
       }
     }
     return json{{"valid", problems.empty()}, {"problems", problems}, {"polyhedral", spec.polyhedral()}};

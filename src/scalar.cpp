@@ -28,6 +28,8 @@ rational exact_value(const std::string& text) {
     ++i;
     digits(denom);
     if (whole.empty() || denom.empty() || i != n) return fail();
+    whole.erase(0, std::min(whole.find_first_not_of('0'), whole.size() - 1));
+    denom.erase(0, std::min(denom.find_first_not_of('0'), denom.size() - 1));
     const cpp_int d(denom);
     if (d == 0) throw Error("not_a_number", "'" + text + "' divides by zero");
     value = rational(cpp_int(whole), d);
@@ -46,7 +48,9 @@ rational exact_value(const std::string& text) {
     }
     if (i != n) return fail();
     long e = (expo.empty() ? 0 : std::stol(expo)) * (exp_negative ? -1 : 1) - static_cast<long>(frac.size());
-    const cpp_int mantissa(whole + frac);
+    std::string digits = whole + frac;  // decimal digits; cpp_int would read a leading 0 as octal
+    digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size() - 1));
+    const cpp_int mantissa(digits);
     const cpp_int scale = boost::multiprecision::pow(cpp_int(10), static_cast<unsigned>(e < 0 ? -e : e));
     value = e < 0 ? rational(mantissa, scale) : rational(mantissa * scale);
   }

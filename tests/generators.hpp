@@ -43,4 +43,26 @@ rc::Gen<std::optional<RandomSystem>> with_velocity(rc::Gen<RandomSystem> g, Velo
 /// A random α-closed mode touching at x (the target of a reset).
 rc::Gen<Mode> touching_mode(const RandomSystem& s);
 
+/// The guard of `s` in S decides as `exact` (rational) does — case, scope, stays, outlet, the
+/// admissible modes and their slips — and its unique motions agree within the scalar's tolerance
+/// (proofs/cross_scalar.md). A witness of a non-unique motion need not coincide.
+template <class S> void agrees_with(const RandomSystem& s, const GuardResult<rational>& exact) {
+  const auto model = s.m().template cast<S>();
+  const auto g = guard(model, s.I, State<S>{vec_cast<S>(s.x.q), vec_cast<S>(s.x.qd)}, Input<S>{S(0), vec_cast<S>(s.u)});
+  RC_ASSERT(g.kind == exact.kind);
+  RC_ASSERT(g.scope == exact.scope);
+  RC_ASSERT(g.stays == exact.stays);
+  RC_ASSERT(g.outlet == exact.outlet);
+  RC_ASSERT(g.admissible.size() == exact.admissible.size());
+  for (std::size_t i = 0; i < g.admissible.size(); ++i) {
+    RC_ASSERT(g.admissible[i].mode == exact.admissible[i].mode);
+    RC_ASSERT(g.admissible[i].slip == exact.admissible[i].slip);
+    if (!exact.admissible[i].motion_unique) continue;
+    const Vec<S> m = vec_cast<S>(exact.admissible[i].motion);
+    const S scale = std::max<S>(S(1), max_abs<S>(Mat<S>(m)));
+    for (Eigen::Index j = 0; j < m.size(); ++j)
+      RC_ASSERT(abs_value(S(g.admissible[i].motion[j] - m[j])) <= S(1024) * Tolerance<S>::absolute(scale));
+  }
+}
+
 }  // namespace rbhd::testing

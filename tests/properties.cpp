@@ -206,30 +206,13 @@ RC_GTEST_PROP(Properties, AchievableWitnessesAndCompleteness, ()) {
   RC_CLASSIFY(!g.next.empty(), "the state leaves I");
 }
 
-// proofs/cross_scalar.md: double and mp50 make the same decisions as rational and agree in value.
-template <class S> void agree(const RandomSystem& s, const GuardResult<Q>& exact) {
-  const auto model = s.m().cast<S>();
-  const auto g = guard(model, s.I, State<S>{vec_cast<S>(s.x.q), vec_cast<S>(s.x.qd)}, Input<S>{S(0), vec_cast<S>(s.u)});
-  RC_ASSERT(g.kind == exact.kind);
-  RC_ASSERT(g.scope == exact.scope);
-  RC_ASSERT(g.stays == exact.stays);
-  RC_ASSERT(g.outlet == exact.outlet);
-  RC_ASSERT(g.admissible.size() == exact.admissible.size());
-  for (std::size_t i = 0; i < g.admissible.size(); ++i) {
-    RC_ASSERT(g.admissible[i].mode == exact.admissible[i].mode);
-    const Vec<S> m = vec_cast<S>(exact.admissible[i].motion);
-    const S scale = std::max<S>(S(1), max_abs<S>(Mat<S>(m)));
-    for (Eigen::Index j = 0; j < m.size(); ++j)
-      RC_ASSERT(abs_value(S(g.admissible[i].motion[j] - m[j])) <= S(1024) * Tolerance<S>::absolute(scale));
-  }
-}
-
+// proofs/cross_scalar.md: double, mp50 and mp100 make the same decisions as rational and agree in value.
 RC_GTEST_PROP(Properties, CrossScalarAgreement, ()) {
   const auto s = *random_system();
   const auto exact = guard(s.m(), s.I, s.x, Input<Q>{Q(0), s.u});
-  agree<double>(s, exact);
-  agree<mp50>(s, exact);
-  agree<mp100>(s, exact);
+  agrees_with<double>(s, exact);
+  agrees_with<mp50>(s, exact);
+  agrees_with<mp100>(s, exact);
 }
 
 }  // namespace

@@ -117,27 +117,8 @@ RC_GTEST_PROP(FrictionProperties, SlidingImpactEnergy, ()) {
 RC_GTEST_PROP(FrictionProperties, CrossScalarAgreement, ()) {
   const auto s = *random_friction_system();
   const auto exact = guard(s.m(), s.I, s.x, Input<Q>{Q(0), s.u});
-  const auto check = [&](auto zero) {
-    using S = decltype(zero);
-    const auto model = s.m().cast<S>();
-    const auto g = guard(model, s.I, State<S>{vec_cast<S>(s.x.q), vec_cast<S>(s.x.qd)}, Input<S>{S(0), vec_cast<S>(s.u)});
-    RC_ASSERT(g.kind == exact.kind);
-    RC_ASSERT(g.scope == exact.scope);
-    RC_ASSERT(g.stays == exact.stays);
-    RC_ASSERT(g.outlet == exact.outlet);
-    RC_ASSERT(g.admissible.size() == exact.admissible.size());
-    for (std::size_t i = 0; i < g.admissible.size(); ++i) {
-      RC_ASSERT(g.admissible[i].mode == exact.admissible[i].mode);
-      RC_ASSERT(g.admissible[i].slip == exact.admissible[i].slip);
-      if (!exact.admissible[i].motion_unique) continue;  // a witness of a set need not coincide
-      const Vec<S> m = vec_cast<S>(exact.admissible[i].motion);
-      const S scale = std::max<S>(S(1), max_abs<S>(Mat<S>(m)));
-      for (Eigen::Index j = 0; j < m.size(); ++j)
-        RC_ASSERT(abs_value(S(g.admissible[i].motion[j] - m[j])) <= S(1024) * Tolerance<S>::absolute(scale));
-    }
-  };
-  check(0.0);
-  check(mp50(0));
+  agrees_with<double>(s, exact);
+  agrees_with<mp50>(s, exact);
 }
 
 RC_GTEST_PROP(FrictionProperties, AchievableWitnessesAndCompleteness, ()) {

@@ -34,6 +34,13 @@ TEST(Errors, UserInputIsRejectedWithCodes) {
   EXPECT_EQ(code_of([] { parse_scalar<double>("1.2.3"); }).rfind("not_a_number: '1.2.3'", 0), 0u);
   EXPECT_EQ(parse_scalar<rational>("-2.5e-3"), rational(-1, 400));
   EXPECT_EQ(parse_scalar<rational>("0.1"), rational(1, 10));
+  // Leading zeros are decimal, never octal.
+  EXPECT_EQ(parse_scalar<rational>("0.09"), rational(9, 100));
+  EXPECT_EQ(parse_scalar<rational>("007"), rational(7));
+  EXPECT_EQ(parse_scalar<rational>("08/09"), rational(8, 9));
+  EXPECT_EQ(parse_scalar<rational>("0"), rational(0));
+  EXPECT_EQ(parse_scalar<rational>("0.000"), rational(0));
+  EXPECT_EQ(parse_scalar<double>("0.5235987755982988"), 0.5235987755982988);
 }
 
 TEST(Errors, ModelsAreValidated) {

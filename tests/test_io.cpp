@@ -205,5 +205,80 @@ TEST(ExpressionModel, DoubleAgreesWithMp50OnNonlinearModels) {
   EXPECT_EQ(f["lambda"]["right"].get<std::string>(), "4.905");
 }
 
+/// A Lagrangian model written in C++: a point mass in the bowl y ≥ x²/2 under gravity, with
+/// Coulomb friction along the surface (row (1, x)). Every derived quantity comes from AD.
+struct Bowl {
+  ConstraintSet K = [] {
+    ConstraintSet k;
+    k.add_normal("floor");
+    k.add_tangential("along", "floor");
+    return k;
+  }();
+  rational m{3}, g{10}, mu{1, 2};
+  Eigen::Index n() const { return 2; }
+  Eigen::Index inputs() const { return 2; }
+  const ConstraintSet& constraints() const { return K; }
+  SlidingFriction sliding_friction() const { return SlidingFriction::coulomb; }
+  rational friction(std::size_t i) const { return i == 1 ? mu : rational(0); }
+  template <class T> T mass(Eigen::Index i, Eigen::Index j, const std::vector<T>&) const { return lift<T>(i == j ? m : rational(0)); }
+  template <class T> T potential(const std::vector<T>& q) const { return lift<T>(rational(m * g)) * q[1]; }
+  template <class T> T gap(std::size_t, const std::vector<T>& q) const { return q[1] - q[0] * q[0] / 2; }
+  template <class T> T row(std::size_t, Eigen::Index j, const std::vector<T>& q) const { return j == 0 ? lift<T>(rational(1)) : q[0]; }
+  template <class T>
+  T force(Eigen::Index i, const T&, const std::vector<T>&, const std::vector<T>&, const std::vector<T>& u) const {
+    return u[static_cast<std::size_t>(i)];
+  }
+};
+
+// A nonlinear guard: the pendulum reaches the wall at θ = π/6 (l sin θ = d) moving toward it: an
+// impact into {wall}, qd⁺ = 0, P̂ = −Λ A qd = (4/3)·√3 for θ̇ = 2 (M = m l² = 1, A = −cos θ).
+TEST(ExpressionModel, PendulumHitsTheWall) {
+  Oracle o(load_model(model_path("pendulum_wall.json")));
+  const json g = o.answer_line(R"({"op":"guard","mode":[],"q":[0.5235987755982988],"qd":[2]})");
+  ASSERT_TRUE(g["ok"].get<bool>()) << g.dump();
+  EXPECT_EQ(g["case"], "impulsive");
+  ASSERT_EQ(g["admissible"].size(), 1u);
+  EXPECT_EQ(g["admissible"][0]["mode"], json({"wall"}));
+  EXPECT_NEAR(g["admissible"][0]["impulse"]["wall"].get<double>(), 4.0 / 3.0 * std::sqrt(3.0), 1e-12);
+  EXPECT_TRUE(g["trend_decided"].get<bool>());
+  // At rest against the wall with no torque, gravity pulls the bob away (λ = 0 would need a trend):
+  const json rest = o.answer_line(R"({"op":"guard","mode":["wall"],"q":[0.5235987755982988],"qd":[0],"u":[0]})");
+  ASSERT_TRUE(rest["ok"].get<bool>()) << rest.dump();
+  EXPECT_EQ(rest["admissible"][0]["mode"], json::array());  // liftoff: A q̈ > 0 under gravity
+  // Pushed into the wall by a torque larger than gravity's: it stays.
+  const json pushed = o.answer_line(R"({"op":"guard","mode":["wall"],"q":[0.5235987755982988],"qd":[0],"u":[10]})");
+  EXPECT_EQ(pushed["admissible"][0]["mode"], json({"wall"}));
+  EXPECT_TRUE(pushed["stays"].get<bool>());
+}
+
+template <class A, class B> bool rows_of_both_equal(const A& a, const B& b, const Vec<rational>& q) {
+  return a.rows(q) == b.rows(q) && a.gaps(q) == b.gaps(q) && a.potential_force(q) == b.potential_force(q);
+}
+
+TEST(LagrangianModel, CppAndFileModelsGiveIdenticalAnswers) {
+  const LagrangianModel<rational, Bowl> cpp{Bowl{}};
+  const ExpressionModel<rational> file(parse_model(R"({"coordinates":["x","y"],"parameters":{"m":"3","g":"10","mu":"1/2"},
+    "inputs":["ux","uy"],"mass_matrix":[["m","0"],["0","m"]],"potential":"m*g*y","forces":["ux","uy"],
+    "constraints":[{"name":"floor","gap":"y - x^2/2"},{"name":"along","tangent_of":"floor","row":["1","x"],"friction":"mu"}]})",
+                                                   "bowl.json"));
+  static_assert(Model<LagrangianModel<rational, Bowl>> && Model<ExpressionModel<rational>>);
+  const State<rational> sliding{vec<rational>({"1", "1/2"}), vec<rational>({"1", "1"})};
+  const Input<rational> u{0, vec<rational>({"1", "-2"})};
+  const Mode floor = cpp.constraints().mode({"floor"}), stick = cpp.constraints().mode({"floor", "along"});
+  EXPECT_EQ(snapshot(cpp, sliding).Adot_qd, snapshot(file, sliding).Adot_qd);
+  EXPECT_EQ(snapshot(cpp, sliding).Adot_qd[0], rational(-1));  // qdᵀ∇²a qd = −ẋ²: the curvature
+  const auto a = flow(cpp, floor, sliding, u), b = flow(file, floor, sliding, u);
+  EXPECT_EQ(a.qdd, b.qdd);
+  EXPECT_EQ(a.lambda, b.lambda);
+  EXPECT_EQ(a.slip, b.slip);
+  const State<rational> rest{vec<rational>({"1", "1/2"}), vec<rational>({"0", "0"})};
+  EXPECT_EQ(flow(cpp, stick, rest, u).lambda, flow(file, stick, rest, u).lambda);
+  const State<rational> falling{vec<rational>({"1", "1/2"}), vec<rational>({"0", "-1"})};
+  const auto r = reset(cpp, Mode(), floor, falling), s = reset(file, Mode(), floor, falling);
+  EXPECT_EQ(r.qd, s.qd);
+  EXPECT_EQ(r.impulse, s.impulse);
+  EXPECT_EQ(rows_of_both_equal(cpp, file, sliding.q), true);
+}
+
 }  // namespace
 }  // namespace rbhd::testing

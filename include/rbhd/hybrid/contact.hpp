@@ -72,9 +72,10 @@ void add_admissibility_rows(LinearSystem<S>& lp, const Snapshot<S>& x, const std
 /// Adds the strict separation rows of a candidate (J, s) with scope `scope` (MATH.md §5):
 /// A_k m + d_k > 0 for normals k ∈ scope∖J, and s_i (A_i m + d_i) > 0 for sliding tangentials
 /// i ∈ scope∖J whose normal is in J, where m = Mo(y) is the motion and d = Ȧ qd (FA) or 0 (IV).
+/// With strict = false the rows are ≥ 0 (the closure, to see whether a rejection hinged on a zero).
 template <class S>
 void add_separation_rows(LinearSystem<S>& lp, const Snapshot<S>& x, Mode scope, Mode J, const Slip& slip,
-                         const Affine<S>& Mo, const Vec<S>& d, const S& motion_scale);
+                         const Affine<S>& Mo, const Vec<S>& d, const S& motion_scale, bool strict = true);
 
 /// U(x) for the rows of J: x_k for normals, μ_i x_{α(i)} − |x_i| for tangentials (MATH.md §2).
 template <class S> Vec<S> admissibility(const Snapshot<S>& x, const std::vector<std::size_t>& rows, const Vec<S>& force);

@@ -38,11 +38,15 @@ template <class S> struct GuardResult {
   bool stays = false;         ///< I itself is admissible
   std::vector<Mode> next;     ///< admissible modes ≠ I, each once: the J with this state in G_{I,J}
   bool outlet = false;        ///< the state is in G_I (eq. 8)
-  int trend_order = 0;        ///< derivatives examined by ⪰ / ≻ (0: the quantities are constant)
+  int trend_order = 0;        ///< derivatives examined by ⪰ / ≻: 0, the quantities themselves
+  /// Whether order 0 decides exactly: always for models constant along the flow (polyhedral, constant
+  /// input); for others, false when a deciding quantity is zero at this instant, so its higher-order
+  /// trend (Taylor jets, not implemented yet) would decide — the admissible set is then provisional.
+  bool decided = true;
 };
 
-/// The guard at a state of D_I. Errors: not_a_mode, state_not_in_domain, not_supported (a model whose
-/// trending quantities vary along the flow: their Taylor jets are not implemented yet).
+/// The guard at a state of D_I. Errors: not_a_mode, state_not_in_domain. For models whose quantities
+/// vary along the flow the trends are read at order 0 and `decided` says whether that was enough.
 template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I);
 
 /// The outlet (8): some normal trending negative (an impact, or a touching normal at zero velocity

@@ -80,7 +80,7 @@ void add_admissibility_rows(LinearSystem<S>& lp, const Snapshot<S>& x, const std
 
 template <class S>
 void add_separation_rows(LinearSystem<S>& lp, const Snapshot<S>& x, Mode scope, Mode J, const Slip& slip,
-                         const Affine<S>& Mo, const Vec<S>& d, const S& motion_scale) {
+                         const Affine<S>& Mo, const Vec<S>& d, const S& motion_scale, bool strict) {
   const ConstraintSet& K = x.constraints();
   for (auto k : scope.minus(J).indices()) {
     const auto kk = static_cast<Eigen::Index>(k);
@@ -91,8 +91,10 @@ void add_separation_rows(LinearSystem<S>& lp, const Snapshot<S>& x, Mode scope, 
     }
     S row_size(0);
     for (Eigen::Index j = 0; j < x.A.cols(); ++j) row_size += abs_value(S(x.A(kk, j)));
-    lp.greater(sign * (x.A.row(kk) * Mo.L).transpose(), sign * (x.A.row(kk).dot(Mo.c) + d[kk]),
-               S(row_size * motion_scale + abs_value(S(d[kk]))));
+    const Vec<S> a = sign * (x.A.row(kk) * Mo.L).transpose();
+    const S c = sign * (x.A.row(kk).dot(Mo.c) + d[kk]), scale = row_size * motion_scale + abs_value(S(d[kk]));
+    if (strict) lp.greater(a, c, scale);
+    else lp.at_least(a, c, scale);
   }
 }
 

@@ -23,10 +23,8 @@ template <class S> Slip slip_outside(const Snapshot<S>& x, Mode J, Mode scope) {
 template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I) {
   detail::require_in_domain(x, I);
   const ConstraintSet& K = x.constraints();
-  RBHD_THROW_UNLESS(x.constant_along_flow, "not_supported",
-                    "guard: this model's forces or constraints vary along the flow; trending orders need "
-                    "Taylor jets, which rbhd does not provide yet");
   GuardResult<S> g;
+  g.decided = true;
   g.mode = I;
   g.touching = touching(x);
   g.kind = impact(x) ? Case::impulsive : Case::non_impulsive;
@@ -43,7 +41,17 @@ template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I) {
       add_admissibility_rows(lp, x, sys.rows, F, sys.force_scale);
       add_separation_rows(lp, x, g.scope, J, slip, Mo, d, sys.motion_scale);
       const auto w = lp.solve();
-      if (!w) return;
+      if (!w) {
+        // Order 0 of a varying quantity: a candidate rejected only because a strict quantity is
+        // zero now might be admissible at a higher order, which rbhd does not examine yet.
+        if (!x.constant_along_flow) {
+          LinearSystem<S> relaxed(sys.force.nullspace.cols());
+          add_admissibility_rows(relaxed, x, sys.rows, F, sys.force_scale);
+          add_separation_rows(relaxed, x, g.scope, J, slip, Mo, d, sys.motion_scale, false);
+          if (relaxed.solve()) g.decided = false;
+        }
+        return;
+      }
       Candidate<S> c;
       c.mode = J;
       c.slip = sys.slip;
@@ -52,6 +60,8 @@ template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I) {
       c.motion_unique = sys.motion_unique;
       c.force_unique = sys.force.unique();
       c.margin = lp.smallest_inequality(w->x);
+      if (!x.constant_along_flow && c.margin && !(*c.margin > Tolerance<S>::absolute(S(S(1) + sys.force_scale + sys.motion_scale))))
+        g.decided = false;  // admissible only by a quantity that is zero now: its trend decides
       // Invariant: the chosen force meets its inequalities (exactly in rational).
       RBHD_ASSERT(!c.margin || !(*c.margin < -Tolerance<S>::absolute(S(S(1) + sys.force_scale + sys.motion_scale))));
       g.admissible.push_back(std::move(c));
