@@ -57,6 +57,12 @@ template <class S> Vec<S> vector_of(const json& req, const char* key, Eigen::Ind
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::string field = std::string(key) + "[" + std::to_string(i) + "]";
     try {
+      if constexpr (std::is_same_v<S, double>) {
+        if (a[i].is_number()) {  // nlohmann reads JSON numbers correctly rounded
+          v[static_cast<Eigen::Index>(i)] = a[i].get<double>();
+          continue;
+        }
+      }
       v[static_cast<Eigen::Index>(i)] = parse_scalar<S>(text_of(a[i], field));
     } catch (const Error& e) {
       throw Error("not_a_number", field + ": " + e.what());

@@ -111,6 +111,18 @@ template <class S> std::optional<Feasible<S>> LinearSystem<S>::solve() const {
     }
     if (scale == S(0)) scale = S(1);
   }
+  if (n_ == 0) {  // no variables (a unique force): the rows are numbers, test them directly
+    Feasible<S> f{Vec<S>(0), S(1)};
+    for (const auto& r : rows_) {
+      if (r.kind == Row::eq && !Tolerance<S>::is_zero(r.c, scale)) return std::nullopt;
+      if (r.kind == Row::ge && r.c < -Tolerance<S>::absolute(scale)) return std::nullopt;
+      if (r.kind == Row::gt) {
+        if (!(r.c > Tolerance<S>::absolute(scale))) return std::nullopt;
+        f.slack = std::min<S>(f.slack, r.c);
+      }
+    }
+    return f;
+  }
   Eigen::Index surplus = 2 * n_;
   for (std::size_t k = 0; k < rows_.size(); ++k) {
     const auto& r = rows_[k];

@@ -114,7 +114,11 @@ Snapshot<typename Mdl::Scalar> snapshot(const Mdl& m, const State<typename Mdl::
   s.q = x.q;
   s.qd = x.qd;
   s.M = m.mass(x.q);
-  s.Minv = detail::checked_mass_inverse<S>(s.M, x.q);
+  if constexpr (requires { m.mass_inverse(x.q); }) {
+    s.Minv = m.mass_inverse(x.q);  // a model that knows M⁻¹ (constant M: computed once, checked SPD then)
+  } else {
+    s.Minv = detail::checked_mass_inverse<S>(s.M, x.q);
+  }
   s.f = m.applied_force(in.t, x.q, x.qd, u) - m.coriolis(x.q, x.qd) - m.potential_force(x.q);
   s.A = m.rows(x.q);
   s.Adot_qd = m.rows_dot_qd(x.q, x.qd);

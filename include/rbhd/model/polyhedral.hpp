@@ -23,6 +23,7 @@ template <class S> class PolyhedralModel {
   Eigen::Index inputs() const { return G_.cols(); }
   const ConstraintSet& constraints() const { return K_; }
   Mat<S> mass(const Vec<S>&) const { return M_; }
+  const Mat<S>& mass_inverse(const Vec<S>&) const { return Minv_; }
   Vec<S> coriolis(const Vec<S>&, const Vec<S>&) const { return Vec<S>::Zero(n()); }
   Vec<S> potential_force(const Vec<S>&) const { return Vec<S>::Zero(n()); }
   Vec<S> applied_force(const S&, const Vec<S>&, const Vec<S>&, const Vec<S>& u) const { return Y0_ + G_ * u; }
@@ -45,7 +46,7 @@ template <class S> class PolyhedralModel {
 
  private:
   ConstraintSet K_;
-  Mat<S> M_, C_, G_;
+  Mat<S> M_, C_, G_, Minv_;
   Vec<S> d_, mu_, Y0_;
   SlidingFriction sliding_;
 };
