@@ -2,6 +2,7 @@
 
 #include "rbhd/io/expression_model.hpp"
 #include "rbhd/rbhd.hpp"
+#include "rbhd/solve/witness.hpp"
 
 #include <optional>
 #include <tuple>
@@ -109,6 +110,7 @@ template <class S> struct Models {
 
 struct Oracle::Impl {
   ModelSpec spec;
+  std::optional<SearchedModes<double>> searched;  // 𝒥 of a nonlinear model, by witness search
   std::tuple<Models<double>, Models<mp50>, Models<mp100>, Models<rational>> models;
 
   template <class S> Models<S>& get() {
@@ -124,8 +126,25 @@ struct Oracle::Impl {
     Models<S>& m = get<S>();
     RBHD_THROW_UNLESS(m.polyhedral.has_value(), "not_supported",
                       op << ": this model is not polyhedral (its mass, gaps or forces vary with the state); "
-                            "mode witnesses for nonlinear gaps are not implemented yet");
+                            "Γ̃ for such models needs a witness search over states, which is not implemented yet");
     return *m.polyhedral;
+  }
+
+  /// 𝒥 of a nonlinear model by the witness search over its configuration box (rbhd/solve/witness.hpp).
+  const SearchedModes<double>& search() {
+    if (searched) return *searched;
+    Vec<double> lo(spec.n()), hi(spec.n());
+    for (Eigen::Index i = 0; i < spec.n(); ++i) {
+      const auto& name = spec.coordinates[static_cast<std::size_t>(i)];
+      auto it = spec.configuration_box.find(name);
+      RBHD_THROW_UNLESS(it != spec.configuration_box.end(), "model_invalid",
+                        spec.source << ": configuration_box: the gaps are nonlinear, so modes are found by a witness "
+                                       "search over the box, which needs bounds for '" << name << "'");
+      lo[i] = parse_scalar<double>(it->second.first);
+      hi[i] = parse_scalar<double>(it->second.second);
+    }
+    searched = search_modes(ExpressionModel<double>(spec), ExpressionModel<mp50>(spec), lo, hi);
+    return *searched;
   }
 
   /// Calls f(model) with the model of S, polyhedral or not.
@@ -145,24 +164,40 @@ struct Oracle::Impl {
       return i;
     };
     json r;
-    if (op == "modes") {
-      Models<S>& m = get<S>();
-      if (!m.modes) m.modes = modes(polyhedral<S>(op));
-      r["modes"] = json::array();
-      for (const auto& w : m.modes->modes)
-        r["modes"].push_back({{"mode", names(K, w.mode)}, {"label", K.label(w.mode)}, {"witness", {{"q", numbers(w.q)}}}});
-      r["excluded"] = json::array();
-      for (const auto& e : m.modes->excluded)
-        r["excluded"].push_back({{"normals", names(K, e.normals)}, {"farkas", numbers(e.farkas)}});
-      r["count"] = m.modes->modes.size();
-      r["exact"] = m.modes->exact;
-    } else if (op == "transitions") {
-      Models<S>& m = get<S>();
-      if (!m.modes) m.modes = modes(polyhedral<S>(op));
-      const auto G = transitions(m.modes->list());
-      r["transitions"] = json::array();
-      for (const auto& t : G) r["transitions"].push_back({{"from", names(K, t.from)}, {"to", names(K, t.to)}});
-      r["count"] = G.size();
+    if (op == "modes" || op == "transitions") {
+      std::vector<Mode> list;
+      json modes_json = json::array(), excluded = json::array();
+      bool exact = false;
+      if (spec.polyhedral()) {
+        Models<S>& m = get<S>();
+        if (!m.modes) m.modes = modes(polyhedral<S>(op));
+        for (const auto& w : m.modes->modes) {
+          list.push_back(w.mode);
+          modes_json.push_back({{"mode", names(K, w.mode)}, {"label", K.label(w.mode)}, {"witness", {{"q", numbers(w.q)}}}});
+        }
+        for (const auto& e : m.modes->excluded)
+          excluded.push_back({{"normals", names(K, e.normals)}, {"farkas", numbers(e.farkas)}});
+        exact = m.modes->exact;
+      } else {
+        const SearchedModes<double>& found = search();
+        for (const auto& [mode, q] : found.modes) {
+          list.push_back(mode);
+          modes_json.push_back({{"mode", names(K, mode)}, {"label", K.label(mode)}, {"witness", {{"q", numbers(vec_cast<S>(q))}}}});
+        }
+        for (Mode N : found.no_witness_found) excluded.push_back({{"normals", names(K, N)}, {"reason", "no witness found"}});
+      }
+      if (op == "modes") {
+        r["modes"] = modes_json;
+        r["excluded"] = excluded;
+        r["count"] = list.size();
+        r["exact"] = exact;
+      } else {
+        const auto G = transitions(list);
+        r["transitions"] = json::array();
+        for (const auto& t : G) r["transitions"].push_back({{"from", names(K, t.from)}, {"to", names(K, t.to)}});
+        r["count"] = G.size();
+        r["exact"] = exact;
+      }
     } else if (op == "achievable") {
       const auto A = achievable(polyhedral<S>(op), in());
       r["achievable"] = json::array();

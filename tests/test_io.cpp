@@ -124,7 +124,9 @@ TEST(ModelFile, BadInputGivesCodedErrorsAndTheStreamGoesOn) {
   // Transcendental functions in rational name the scalar to use.
   Oracle arm(load_model(model_path("two_link_arm.json")));
   EXPECT_EQ(arm.answer_line(R"({"op":"flow","scalar":"rational","mode":[],"q":[0,1],"qd":[0,0]})")["error"]["code"], "not_exact");
-  EXPECT_EQ(arm.answer_line(R"({"op":"modes"})")["error"]["code"], "not_supported");
+  EXPECT_EQ(arm.answer_line(R"({"op":"achievable"})")["error"]["code"], "not_supported");
+  Oracle boxless(parse_model(R"({"coordinates":["x"],"mass_matrix":[["1"]],"constraints":[{"name":"a","gap":"x^2 - 1"}]})", "b.json"));
+  EXPECT_EQ(boxless.answer_line(R"({"op":"modes"})")["error"]["code"], "model_invalid");  // nonlinear gaps need a box
 }
 
 /// Central differences in mp100 with step h: (f(x + h e_j) − f(x − h e_j)) / 2h.
@@ -249,6 +251,28 @@ TEST(ExpressionModel, PendulumHitsTheWall) {
   const json pushed = o.answer_line(R"({"op":"guard","mode":["wall"],"q":[0.5235987755982988],"qd":[0],"u":[10]})");
   EXPECT_EQ(pushed["admissible"][0]["mode"], json({"wall"}));
   EXPECT_TRUE(pushed["stays"].get<bool>());
+}
+
+// Modes of nonlinear gaps by witness search (each witness verified in mp50; not exact).
+TEST(ExpressionModel, ModesOfNonlinearGapsByWitnessSearch) {
+  const auto labels_of = [](const std::string& file) {
+    Oracle o(load_model(model_path(file)));
+    const json a = o.answer_line(R"({"op":"modes"})");
+    EXPECT_TRUE(a["ok"].get<bool>()) << a.dump();
+    EXPECT_FALSE(a["exact"].get<bool>());
+    std::vector<std::string> r;
+    for (const auto& m : a["modes"]) r.push_back(m["label"].get<std::string>());
+    return r;
+  };
+  EXPECT_EQ(labels_of("bar.json"), (std::vector<std::string>{"0", "left", "right", "left,right"}));
+  EXPECT_EQ(labels_of("pendulum_wall.json"), (std::vector<std::string>{"0", "wall"}));
+  EXPECT_EQ(labels_of("two_link_arm.json"), (std::vector<std::string>{"0", "wall", "wall,along"}));
+  // The witness of the bar resting on both ends touches both: y = l sin θ = −l sin θ, so θ = 0, y = 0.
+  Oracle bar(load_model(model_path("bar.json")));
+  const json m = bar.answer_line(R"({"op":"modes","scalar":"mp50"})");
+  const json& both = m["modes"][3]["witness"]["q"];
+  EXPECT_LT(std::abs(std::stod(both[1].get<std::string>())), 1e-40);
+  EXPECT_EQ(bar.answer_line(R"({"op":"transitions"})")["count"], 12);  // all 4·3 pairs: 4 modes, union always a mode
 }
 
 template <class A, class B> bool rows_of_both_equal(const A& a, const B& b, const Vec<rational>& q) {
