@@ -275,6 +275,29 @@ TEST(ExpressionModel, ModesOfNonlinearGapsByWitnessSearch) {
   EXPECT_EQ(bar.answer_line(R"({"op":"transitions"})")["count"], 12);  // all 4·3 pairs: 4 modes, union always a mode
 }
 
+// A box resting flat on two frictional corners (MATH.md §2): 4 rows, 3 degrees of freedom. The
+// motion is unique (q̈ = 0), the forces are a set, and the flat rest is the one admissible mode.
+TEST(ExpressionModel, BoxRestingFlatOnTwoFrictionalCorners) {
+  Oracle o(parse_model(R"json({"coordinates":["x","y","theta"],"parameters":{"m":"2","l":"1/2","g":"10","mu":"1/2"},
+    "mass_matrix":[["m","0","0"],["0","m","0"],["0","0","m*l^2/3"]],"potential":"m*g*y",
+    "constraints":[{"name":"left","gap":"y - l*sin(theta)"},
+                   {"name":"left_t","tangent_of":"left","row":["1","0","l*sin(theta)"],"friction":"mu"},
+                   {"name":"right","gap":"y + l*sin(theta)"},
+                   {"name":"right_t","tangent_of":"right","row":["1","0","-l*sin(theta)"],"friction":"mu"}],
+    "configuration_box":{"x":["-1","1"],"y":["-1","1"],"theta":["-1","1"]}})json", "box.json"));
+  const json f = o.answer_line(R"({"op":"flow","mode":["left","left_t","right","right_t"],"q":[0,0,0],"qd":[0,0,0],"scalar":"mp50"})");
+  ASSERT_TRUE(f["ok"].get<bool>()) << f.dump();
+  EXPECT_TRUE(f["motion_unique"].get<bool>());
+  EXPECT_FALSE(f["force_unique"].get<bool>());
+  for (const auto& a : f["qdd"]) EXPECT_LT(std::abs(std::stod(a.get<std::string>())), 1e-45);
+  const json g = o.answer_line(R"({"op":"guard","mode":["left","left_t","right","right_t"],"q":[0,0,0],"qd":[0,0,0]})");
+  ASSERT_TRUE(g["ok"].get<bool>()) << g.dump();
+  ASSERT_EQ(g["admissible"].size(), 1u);
+  EXPECT_EQ(g["admissible"][0]["mode"], json({"left", "left_t", "right", "right_t"}));
+  EXPECT_FALSE(g["admissible"][0]["force_unique"].get<bool>());
+  EXPECT_TRUE(g["stays"].get<bool>());
+}
+
 template <class A, class B> bool rows_of_both_equal(const A& a, const B& b, const Vec<rational>& q) {
   return a.rows(q) == b.rows(q) && a.gaps(q) == b.gaps(q) && a.potential_force(q) == b.potential_force(q);
 }
