@@ -7,6 +7,7 @@
 
 #include "rbhd/rbhd.hpp"
 
+#include <algorithm>
 #include <iosfwd>
 #include <optional>
 
@@ -63,6 +64,20 @@ template <class S> void agrees_with(const RandomSystem& s, const GuardResult<rat
     for (Eigen::Index j = 0; j < m.size(); ++j)
       RC_ASSERT(abs_value(S(g.admissible[i].motion[j] - m[j])) <= S(1024) * Tolerance<S>::absolute(scale));
   }
+}
+
+/// Γ̃ of `s` is consistent with its guards (proofs/achievable_exact.md): every witness of Γ̃ lies in
+/// its guard, and every transition the guard takes at `s`'s state is in Γ̃.
+inline void achievable_agrees_with_guards(const RandomSystem& s) {
+  const Input<rational> in{rational(0), s.u};
+  const auto A = achievable(s.m(), in);
+  for (const auto& t : A.transitions) {
+    const auto g = guard(s.m(), t.from, State<rational>{t.q, t.qd}, in);
+    RC_ASSERT(std::find(g.next.begin(), g.next.end(), t.to) != g.next.end());
+  }
+  const auto g = guard(s.m(), s.I, s.x, in);
+  for (Mode J : g.next) RC_ASSERT(A.find(s.I, J).has_value());
+  RC_CLASSIFY(!g.next.empty(), "the state leaves I");
 }
 
 }  // namespace rbhd::testing

@@ -194,16 +194,7 @@ RC_GTEST_PROP(Properties, FrictionlessRedundantUniqueAdmissible, ()) {
 // proofs/achievable_exact.md: every witness of Γ̃ is in its guard, and every transition a guard
 // takes at a random state is in Γ̃.
 RC_GTEST_PROP(Properties, AchievableWitnessesAndCompleteness, ()) {
-  const auto s = *random_system(1, false, 3);  // Γ̃ enumerates every touching set, case and scope
-  const Input<Q> in{Q(0), s.u};
-  const auto A = achievable(s.m(), in);
-  for (const auto& t : A.transitions) {
-    const auto g = guard(s.m(), t.from, State<Q>{t.q, t.qd}, in);
-    RC_ASSERT(std::find(g.next.begin(), g.next.end(), t.to) != g.next.end());
-  }
-  const auto g = guard(s.m(), s.I, s.x, in);
-  for (Mode J : g.next) RC_ASSERT(A.find(s.I, J).has_value());
-  RC_CLASSIFY(!g.next.empty(), "the state leaves I");
+  achievable_agrees_with_guards(*random_system(1, false, 3));  // Γ̃ enumerates every touching set, case and scope
 }
 
 // proofs/cross_scalar.md: double, mp50 and mp100 make the same decisions as rational and agree in value.

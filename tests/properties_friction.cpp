@@ -122,15 +122,7 @@ RC_GTEST_PROP(FrictionProperties, CrossScalarAgreement, ()) {
 }
 
 RC_GTEST_PROP(FrictionProperties, AchievableWitnessesAndCompleteness, ()) {
-  const auto s = *random_friction_system(0);  // a triangle: Γ̃ enumerates touching sets, scopes and slips
-  const Input<Q> in{Q(0), s.u};
-  const auto A = achievable(s.m(), in);
-  for (const auto& t : A.transitions) {
-    const auto g = guard(s.m(), t.from, State<Q>{t.q, t.qd}, in);
-    RC_ASSERT(std::find(g.next.begin(), g.next.end(), t.to) != g.next.end());
-  }
-  const auto g = guard(s.m(), s.I, s.x, in);
-  for (Mode J : g.next) RC_ASSERT(A.find(s.I, J).has_value());
+  achievable_agrees_with_guards(*random_friction_system(0));  // a triangle: touching sets, scopes and slips
 }
 
 }  // namespace
