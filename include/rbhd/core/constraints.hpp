@@ -40,8 +40,8 @@ class Mode {
   /// Indices in declaration order.
   std::vector<std::size_t> indices() const {
     std::vector<std::size_t> r;
-    for (std::size_t i = 0; i < 64; ++i)
-      if (contains(i)) r.push_back(i);
+    r.reserve(static_cast<std::size_t>(size()));
+    for (std::uint64_t b = bits_; b != 0; b &= b - 1) r.push_back(static_cast<std::size_t>(__builtin_ctzll(b)));
     return r;
   }
   friend constexpr bool operator==(Mode, Mode) = default;
