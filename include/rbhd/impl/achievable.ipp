@@ -1,7 +1,6 @@
 #pragma once
 
 #include "rbhd/hybrid/achievable.hpp"
-#include "rbhd/impl/guard.ipp"
 #include "rbhd/impl/modes.ipp"
 
 #include <algorithm>

@@ -20,6 +20,11 @@ template <class S> Slip slip_outside(const Snapshot<S>& x, Mode J, Mode scope) {
 }
 }  // namespace detail
 
+namespace detail {
+/// The outlet (8) at a state already known to be in D_I.
+template <class S> bool outlet_at(const Snapshot<S>& x, Mode I);
+}  // namespace detail
+
 template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I) {
   detail::require_in_domain(x, I);
   const ConstraintSet& K = x.constraints();
@@ -71,12 +76,17 @@ template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I) {
     if (c.mode == I) g.stays = true;
     else if (std::find(g.next.begin(), g.next.end(), c.mode) == g.next.end()) g.next.push_back(c.mode);
   }
-  g.outlet = outlet(x, I);
+  g.outlet = detail::outlet_at(x, I);  // the state was checked above
   return g;
 }
 
 template <class S> bool outlet(const Snapshot<S>& x, Mode I) {
   detail::require_in_domain(x, I);
+  return detail::outlet_at(x, I);
+}
+
+namespace detail {
+template <class S> bool outlet_at(const Snapshot<S>& x, Mode I) {
   const ConstraintSet& K = x.constraints();
   const Mode T = touching(x);
   Mode resting;  // touching normals outside I at zero velocity: their trend is the acceleration's
@@ -105,5 +115,6 @@ template <class S> bool outlet(const Snapshot<S>& x, Mode I) {
   });
   return !continues;
 }
+}  // namespace detail
 
 }  // namespace rbhd
