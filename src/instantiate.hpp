@@ -29,8 +29,11 @@
   template bool impact<S>(const Snapshot<S>&);                                                      \
   template Mode scope_iv<S>(const Snapshot<S>&);                                                    \
   template Mode scope_fa<S>(const Snapshot<S>&);                                                    \
-  template GuardResult<S> guard<S>(const Snapshot<S>&, Mode);                                       \
-  template bool outlet<S>(const Snapshot<S>&, Mode);                                                \
+  template GuardResult<S> guard<S>(const Snapshot<S>&, Mode, int);                                  \
+  template bool outlet<S>(const Snapshot<S>&, Mode, int);                                           \
+  template FlowJet<S> flow_jet<S>(const Snapshot<S>&, const ContactSystem<S>&, int);                \
+  template Mat<S> detail::force_directions<S>(const Snapshot<S>&, const ContactSystem<S>&, const Mat<S>&); \
+  template void detail::solve_forces<S>(ContactSystem<S>&, const Mat<S>&, const Vec<S>&, const Vec<S>&); \
   template ModeSet<S> modes<S>(const PolyhedralModel<S>&);                                          \
   template AchievableSet<S> achievable<S>(const PolyhedralModel<S>&, const Input<S>&);              \
   }

@@ -45,6 +45,7 @@ template <class S> struct ContactSystem {
   Mode J;
   std::vector<std::size_t> rows;  ///< indices of J in declaration order (entries of x)
   Slip slip;                      ///< s_i of the sliding rows
+  Mat<S> AJ;                      ///< A_J, |J| × n
   Mat<S> B;                       ///< B_J, n × |J|
   Mat<S> W;                       ///< M⁻¹ B_J: motion per unit force
   Vec<S> base;                    ///< motion at zero force
@@ -62,6 +63,65 @@ template <class S> struct ContactSystem {
 
 /// Builds the contact system of (J, slip) at a snapshot. `slip` must give every sliding row.
 template <class S> ContactSystem<S> contact_system(const Snapshot<S>& x, Mode J, const Slip& slip, Case c);
+
+namespace detail {
+/// The rows `rows` of a matrix (or entries of a vector), in that order.
+template <class S, int C> Eigen::Matrix<S, Eigen::Dynamic, C> rows_of(const Eigen::Matrix<S, Eigen::Dynamic, C>& m,
+                                                                     const std::vector<std::size_t>& rows) {
+  Eigen::Matrix<S, Eigen::Dynamic, C> r(static_cast<Eigen::Index>(rows.size()), m.cols());
+  for (std::size_t i = 0; i < rows.size(); ++i) r.row(static_cast<Eigen::Index>(i)) = m.row(static_cast<Eigen::Index>(rows[i]));
+  return r;
+}
+/// Entrywise absolute values (the term sizes of the tolerance rule).
+template <class S, int R, int C> Eigen::Matrix<S, R, C> abs_values(const Eigen::Matrix<S, R, C>& m) {
+  Eigen::Matrix<S, R, C> a(m.rows(), m.cols());
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) a(i, j) = abs_value(S(m(i, j)));
+  return a;
+}
+/// B_J of MATH.md §4 for the rows and slip of `s`, from a constraint matrix A (|K| × n): A_Jᵀ, less
+/// μ_i s_i A_iᵀ in the column of α(i) for each sliding row i.
+template <class S> Mat<S> force_directions(const Snapshot<S>& x, const ContactSystem<S>& s, const Mat<S>& A);
+/// Solves A_J (base + W x) = target for the force set of `s` (whose W, base and target are set) and
+/// sets its tolerance scales from the sizes of the terms that formed base and target: |base| and
+/// |target| for contact_system; the Taylor coefficients of a flow's jet (rbhd/hybrid/trend.hpp)
+/// are solved with the same matrix and this same rule.
+template <class S> void solve_forces(ContactSystem<S>& s, const Mat<S>& AJ, const Vec<S>& base_terms, const Vec<S>& target_terms);
+}  // namespace detail
+
+/// Calls face(a, c_a, r, c_r) for each face c_a x_a + c_r x_r ≥ 0 of U_J(x) ≥ 0 (MATH.md §2), with
+/// a, r positions in `rows`: x_r ≥ 0 for a normal (a = r, c_a = 1, c_r = 0); μ_i x_a ± x_r ≥ 0 for
+/// a tangential r whose normal is at a (the planar cone as two linear rows). The face's terms have
+/// size (c_a + |c_r|) times the force's.
+template <class S, class Face> void for_each_face(const Snapshot<S>& x, const std::vector<std::size_t>& rows, Face&& face) {
+  const ConstraintSet& K = x.constraints();
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const auto ri = static_cast<Eigen::Index>(r);
+    if (K.is_normal(rows[r])) {
+      face(ri, S(1), ri, S(0));
+      continue;
+    }
+    Eigen::Index a = 0;
+    while (rows[static_cast<std::size_t>(a)] != K.alpha(rows[r])) ++a;
+    const S mu = x.mu[static_cast<Eigen::Index>(rows[r])];
+    for (int sign : {-1, 1}) face(a, mu, ri, S(sign));
+  }
+}
+
+/// Calls row(k, σ) for each separating row of a candidate (J, s) with scope `scope` (MATH.md §5):
+/// the normals k ∈ scope∖J (σ = 1) and, with Coulomb sliding, the tangentials k ∈ scope∖J whose
+/// normal is in J (σ = s_k). The candidate needs σ (A_k m + d_k) > 0 (or ≻ 0) for each.
+template <class S, class Row>
+void for_each_separating_row(const Snapshot<S>& x, Mode scope, Mode J, const Slip& slip, Row&& row) {
+  const ConstraintSet& K = x.constraints();
+  for (auto k : scope.minus(J).indices()) {
+    if (K.is_normal(k)) {
+      row(static_cast<Eigen::Index>(k), S(1));
+    } else if (J.contains(K.alpha(k)) && x.sliding == SlidingFriction::coulomb) {
+      row(static_cast<Eigen::Index>(k), S(slip.at(k)));
+    }
+  }
+}
 
 /// Adds U_J(x) ≥ 0 for a force or impulse x = F(y), whose terms have size `force_scale` (MATH.md §2: x_k ≥ 0 for a normal k,
 /// μ_i x_{α(i)} ± x_i ≥ 0 for a tangential i, the planar cone written as two linear rows).

@@ -7,12 +7,16 @@
 //   impulsive:      U_J(P̂_J) ≥ 0,  A_k qd⁺ > 0 (normal k ∈ I_IV∖J),  s_i A_i qd⁺ > 0;
 //   non-impulsive:  U_J(λ_J) ⪰ 0,  A_k q̈ + Ȧ_k qd ≻ 0 (normal k ∈ I_FA∖J),  s_i (A_i q̈ + Ȧ_i qd) ≻ 0.
 // With a unique solution this is the formula test; otherwise one exact LP (rbhd/solve/lp.hpp).
+// ⪰ / ≻ are trending orders (MATH.md §5). For models constant along the flow (polyhedral, constant
+// input) order 0 is exact. For others, a test that order 0 leaves open — a quantity zero now — is
+// read from the Taylor jet of the candidate's flow (rbhd/hybrid/trend.hpp), up to a stated order.
 // Frictionless, the set has exactly one element (proofs/frictionless_unique.md); with friction it
 // can be empty or have several (Painlevé), which is an answer, not an error.
 #pragma once
 
 #include "rbhd/hybrid/contact.hpp"
 #include "rbhd/hybrid/domain.hpp"
+#include "rbhd/hybrid/trend.hpp"
 
 #include <optional>
 #include <vector>
@@ -38,26 +42,28 @@ template <class S> struct GuardResult {
   bool stays = false;         ///< I itself is admissible
   std::vector<Mode> next;     ///< admissible modes ≠ I, each once: the J with this state in G_{I,J}
   bool outlet = false;        ///< the state is in G_I (eq. 8)
-  int trend_order = 0;        ///< derivatives examined by ⪰ / ≻: 0, the quantities themselves
-  /// Whether order 0 decides exactly: always for models constant along the flow (polyhedral, constant
-  /// input); for others, false when a deciding quantity is zero at this instant, so its higher-order
-  /// trend — higher time derivatives, which this guard does not examine — would decide — the admissible set is then provisional.
+  int trend_order = 0;        ///< the highest order of ⪰ / ≻ read: 0, the quantities themselves
+  /// Whether the trends decided every test. False when a deciding quantity is still zero at the
+  /// stated order, or is zero at order 0 where the jet is not read (a set of forces, or a snapshot
+  /// without Snapshot::along); such a quantity counts as ⪰ 0 and not ≻ 0, and the admissible set
+  /// and the outlet are then provisional. Always true for models constant along the flow.
   bool decided = true;
 };
 
-/// The guard at a state of D_I. Errors: not_a_mode, state_not_in_domain. For models whose quantities
-/// vary along the flow the trends are read at order 0 and `decided` says whether that was enough.
-template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I);
+/// The guard at a state of D_I, with trends read up to `max_trend_order` (≥ 0). Errors: not_a_mode,
+/// state_not_in_domain.
+template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order = default_trend_order);
 
 /// The outlet (8): some normal trending negative (an impact, or a touching normal at zero velocity
 /// accelerating inward under the flow of I), or U_i(λ_i) ≺ 0 for some i ∈ I — read for a set of
 /// forces as "no force of I's flow meets U_I ⪰ 0 without a touching normal trending inward".
-template <class S> bool outlet(const Snapshot<S>& x, Mode I);
+template <class S> bool outlet(const Snapshot<S>& x, Mode I, int max_trend_order = default_trend_order);
 
 template <Model Mdl>
 GuardResult<typename Mdl::Scalar> guard(const Mdl& m, Mode I, const State<typename Mdl::Scalar>& x,
-                                        const Input<typename Mdl::Scalar>& in = {}) {
-  return guard(snapshot(m, x, in), I);
+                                        const Input<typename Mdl::Scalar>& in = {},
+                                        int max_trend_order = default_trend_order) {
+  return guard(snapshot(m, x, in), I, max_trend_order);
 }
 
 }  // namespace rbhd

@@ -13,3 +13,4 @@
 #include "rbhd/impl/polyhedral.ipp"
 #include "rbhd/impl/reset.ipp"
 #include "rbhd/impl/scope.ipp"
+#include "rbhd/impl/trend.ipp"

@@ -4,98 +4,88 @@
 
 namespace rbhd {
 
+namespace detail {
+template <class S> Mat<S> force_directions(const Snapshot<S>& x, const ContactSystem<S>& s, const Mat<S>& A) {
+  const ConstraintSet& K = x.constraints();
+  Mat<S> B = rows_of<S>(A, s.rows).transpose();
+  for (const auto& [i, sign] : s.slip) {
+    Eigen::Index col = 0;
+    while (s.rows[static_cast<std::size_t>(col)] != K.alpha(i)) ++col;
+    B.col(col) -= x.mu[static_cast<Eigen::Index>(i)] * S(sign) * A.row(static_cast<Eigen::Index>(i)).transpose();
+  }
+  return B;
+}
+
+template <class S> void solve_forces(ContactSystem<S>& s, const Mat<S>& AJ, const Vec<S>& base_terms, const Vec<S>& target_terms) {
+  const Mat<S> AW = AJ * s.W;
+  s.force = solve_affine<S>(AW, s.target - AJ * s.base);
+  // Tolerance scales: the right-hand side's terms Σ_j |A_rj| base_terms_j + target_terms_r, divided
+  // by the size of A_J W, bound the force's terms; the motion's terms are base_terms + |W| · force.
+  S rhs_terms(0);
+  for (Eigen::Index r = 0; r < AJ.rows(); ++r)
+    rhs_terms = std::max<S>(rhs_terms, S(dot_scale<S>(AJ.row(r).transpose(), base_terms) + target_terms[r]));
+  const S w = max_abs<S>(AW);
+  s.force_scale = std::max<S>(s.force.consistent ? max_abs<S>(Mat<S>(s.force.particular)) : S(0),
+                              w == S(0) ? rhs_terms : S(rhs_terms / w));
+  s.motion_scale = max_abs<S>(Mat<S>(base_terms)) + max_abs<S>(s.W) * s.force_scale;
+  s.motion_unique = true;
+  if (s.force.consistent && s.force.nullspace.cols() > 0) {
+    const Mat<S> WN = s.W * s.force.nullspace;
+    const S scale = max_abs<S>(s.W);
+    for (Eigen::Index i = 0; i < WN.rows(); ++i)
+      for (Eigen::Index j = 0; j < WN.cols(); ++j)
+        if (!Tolerance<S>::is_zero(WN(i, j), scale)) s.motion_unique = false;
+  }
+}
+}  // namespace detail
+
 template <class S> ContactSystem<S> contact_system(const Snapshot<S>& x, Mode J, const Slip& slip, Case c) {
   const ConstraintSet& K = x.constraints();
-  const Eigen::Index n = x.n();
   ContactSystem<S> s;
   s.J = J;
   s.rows = J.indices();
-  const auto m = static_cast<Eigen::Index>(s.rows.size());
-  Mat<S> AJ(m, n);
-  Vec<S> AdJ(m);
-  for (Eigen::Index r = 0; r < m; ++r) {
-    AJ.row(r) = x.A.row(static_cast<Eigen::Index>(s.rows[r]));
-    AdJ[r] = x.Adot_qd[static_cast<Eigen::Index>(s.rows[r])];
-  }
-  s.B = AJ.transpose();
   for (auto i : sliding_rows(K, J, x.sliding).indices()) {
     auto it = slip.find(i);
     RBHD_THROW_UNLESS(it != slip.end() && (it->second == 1 || it->second == -1), "slip_required",
                       "tangential constraint '" << K[i].name << "' slides in mode " << K.label(J)
                                                 << " and needs a slip direction ±1");
     s.slip[i] = it->second;
-    Eigen::Index col = 0;
-    while (s.rows[col] != K.alpha(i)) ++col;
-    s.B.col(col) -= x.mu[static_cast<Eigen::Index>(i)] * S(it->second) *
-                    x.A.row(static_cast<Eigen::Index>(i)).transpose();
   }
+  const auto m = static_cast<Eigen::Index>(s.rows.size());
+  s.AJ = detail::rows_of<S>(x.A, s.rows);
+  s.B = detail::force_directions(x, s, x.A);
   s.W = x.Minv * s.B;
   if (c == Case::non_impulsive) {
     s.base = x.Minv * x.f;
-    s.target = -AdJ;
+    s.target = -detail::rows_of<S>(x.Adot_qd, s.rows);
   } else {
     s.base = x.qd;
     s.target = Vec<S>::Zero(m);
   }
-  const Mat<S> AW = AJ * s.W;
-  s.force = solve_affine<S>(AW, s.target - AJ * s.base);
-  // Tolerance scales: the right-hand side's terms Σ_j |A_rj base_j| + |target_r|, divided by the
-  // size of A_J W, bound the force's terms; the motion's terms are |base| + |W| · force.
-  S rhs_terms(0);
-  for (Eigen::Index r = 0; r < m; ++r)
-    rhs_terms = std::max<S>(rhs_terms, S(dot_scale<S>(AJ.row(r).transpose(), s.base) + abs_value(S(s.target[r]))));
-  const S w = max_abs<S>(AW);
-  s.force_scale = std::max<S>(s.force.consistent ? max_abs<S>(Mat<S>(s.force.particular)) : S(0),
-                              w == S(0) ? rhs_terms : S(rhs_terms / w));
-  s.motion_scale = max_abs<S>(Mat<S>(s.base)) + max_abs<S>(s.W) * s.force_scale;
-  if (s.force.consistent && s.force.nullspace.cols() > 0) {
-    const Mat<S> WN = s.W * s.force.nullspace;
-    s.motion_unique = true;
-    const S scale = max_abs<S>(s.W);
-    for (Eigen::Index i = 0; i < WN.rows(); ++i)
-      for (Eigen::Index j = 0; j < WN.cols(); ++j)
-        if (!Tolerance<S>::is_zero(WN(i, j), scale)) s.motion_unique = false;
-  }
+  detail::solve_forces(s, s.AJ, detail::abs_values(s.base), detail::abs_values(s.target));
   return s;
 }
 
 template <class S>
 void add_admissibility_rows(LinearSystem<S>& lp, const Snapshot<S>& x, const std::vector<std::size_t>& rows,
                             const Affine<S>& F, const S& force_scale) {
-  const ConstraintSet& K = x.constraints();
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const auto ri = static_cast<Eigen::Index>(r);
-    if (K.is_normal(rows[r])) {
-      lp.at_least(F.L.row(ri).transpose(), F.c[ri], force_scale);
-      continue;
-    }
-    Eigen::Index a = 0;
-    while (rows[static_cast<std::size_t>(a)] != K.alpha(rows[r])) ++a;
-    const S mu = x.mu[static_cast<Eigen::Index>(rows[r])];
-    for (int sign : {-1, 1})
-      lp.at_least((mu * F.L.row(a) + S(sign) * F.L.row(ri)).transpose(), mu * F.c[a] + S(sign) * F.c[ri],
-                  S((mu + S(1)) * force_scale));
-  }
+  for_each_face(x, rows, [&](Eigen::Index a, const S& ca, Eigen::Index r, const S& cr) {
+    if (cr == S(0)) lp.at_least(F.L.row(a).transpose(), F.c[a], force_scale);
+    else lp.at_least((ca * F.L.row(a) + cr * F.L.row(r)).transpose(), ca * F.c[a] + cr * F.c[r], S((ca + abs_value(cr)) * force_scale));
+  });
 }
 
 template <class S>
 void add_separation_rows(LinearSystem<S>& lp, const Snapshot<S>& x, Mode scope, Mode J, const Slip& slip,
                          const Affine<S>& Mo, const Vec<S>& d, const S& motion_scale, bool strict) {
-  const ConstraintSet& K = x.constraints();
-  for (auto k : scope.minus(J).indices()) {
-    const auto kk = static_cast<Eigen::Index>(k);
-    S sign(1);
-    if (!K.is_normal(k)) {
-      if (!J.contains(K.alpha(k)) || x.sliding == SlidingFriction::none) continue;
-      sign = S(slip.at(k));
-    }
+  for_each_separating_row(x, scope, J, slip, [&](Eigen::Index k, const S& sign) {
     S row_size(0);
-    for (Eigen::Index j = 0; j < x.A.cols(); ++j) row_size += abs_value(S(x.A(kk, j)));
-    const Vec<S> a = sign * (x.A.row(kk) * Mo.L).transpose();
-    const S c = sign * (x.A.row(kk).dot(Mo.c) + d[kk]), scale = row_size * motion_scale + abs_value(S(d[kk]));
+    for (Eigen::Index j = 0; j < x.A.cols(); ++j) row_size += abs_value(S(x.A(k, j)));
+    const Vec<S> a = sign * (x.A.row(k) * Mo.L).transpose();
+    const S c = sign * (x.A.row(k).dot(Mo.c) + d[k]), scale = row_size * motion_scale + abs_value(S(d[k]));
     if (strict) lp.greater(a, c, scale);
     else lp.at_least(a, c, scale);
-  }
+  });
 }
 
 template <class S> Vec<S> admissibility(const Snapshot<S>& x, const std::vector<std::size_t>& rows, const Vec<S>& force) {

@@ -2,6 +2,7 @@
 
 #include "rbhd/hybrid/guard.hpp"
 #include "rbhd/hybrid/scope.hpp"
+#include "rbhd/hybrid/trend.hpp"
 
 #include <algorithm>
 
@@ -21,11 +22,23 @@ template <class S> Slip slip_outside(const Snapshot<S>& x, Mode J, Mode scope) {
 }  // namespace detail
 
 namespace detail {
-/// The outlet (8) at a state already known to be in D_I.
-template <class S> bool outlet_at(const Snapshot<S>& x, Mode I);
+/// The outlet (8) at a state already known to be in D_I, with whether its trends were decided.
+struct Outlet {
+  bool outlet = false;
+  bool decided = true;
+  int order = 0;
+};
+template <class S> Outlet outlet_at(const Snapshot<S>& x, Mode I, int max_trend_order);
+
+/// Whether order 0 leaves a test open: for models that vary along the flow, a candidate admitted
+/// only with a zero margin, or rejected only because a strict quantity is zero now.
+template <class S> bool zero_at_order_0(const Snapshot<S>& x, const std::optional<S>& margin, const ContactSystem<S>& sys) {
+  return !x.constant_along_flow && margin &&
+         !(*margin > Tolerance<S>::absolute(S(S(1) + sys.force_scale + sys.motion_scale)));
+}
 }  // namespace detail
 
-template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I) {
+template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order) {
   detail::require_in_domain(x, I);
   const ConstraintSet& K = x.constraints();
   GuardResult<S> g;
@@ -46,29 +59,41 @@ template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I) {
       add_admissibility_rows(lp, x, sys.rows, F, sys.force_scale);
       add_separation_rows(lp, x, g.scope, J, slip, Mo, d, sys.motion_scale);
       const auto w = lp.solve();
-      if (!w) {
-        // Order 0 of a varying quantity: a candidate rejected only because a strict quantity is
-        // zero now might be admissible at a higher order, which rbhd does not examine yet.
-        if (!x.constant_along_flow) {
+      const Vec<S> y = w ? w->x : Vec<S>(Vec<S>::Zero(F.L.cols()));
+      // Order 0 decides unless a deciding quantity is zero now (impacts have no trends: eq. 5's
+      // impulsive inequalities are plain). Then the trends decide, where the jet is defined.
+      bool admit = w.has_value(), tie = false;
+      if (g.kind == Case::non_impulsive && !x.constant_along_flow) {
+        if (w) {
+          tie = detail::zero_at_order_0(x, lp.smallest_inequality(y), sys);
+        } else {
           LinearSystem<S> relaxed(sys.force.nullspace.cols());
           add_admissibility_rows(relaxed, x, sys.rows, F, sys.force_scale);
           add_separation_rows(relaxed, x, g.scope, J, slip, Mo, d, sys.motion_scale, false);
-          if (relaxed.solve()) g.decided = false;
+          tie = relaxed.solve().has_value();
         }
-        return;
       }
+      if (tie && x.along && sys.force.unique()) {
+        std::vector<std::pair<Eigen::Index, S>> separating;
+        for_each_separating_row(x, g.scope, J, slip, [&](Eigen::Index k, const S& sigma) { separating.emplace_back(k, sigma); });
+        const TrendDecision t = decide_by_trends(x, sys, separating, {}, max_trend_order);
+        admit = t.holds;
+        g.trend_order = std::max(g.trend_order, t.order);
+        if (!t.decided) g.decided = false;
+      } else if (tie) {
+        g.decided = false;  // a set of forces, or no jet: the trends are not read
+      }
+      if (!admit) return;
       Candidate<S> c;
       c.mode = J;
       c.slip = sys.slip;
-      c.force = F.L * w->x + F.c;
-      c.motion = Mo.L * w->x + Mo.c;
+      c.force = F.L * y + F.c;
+      c.motion = Mo.L * y + Mo.c;
       c.motion_unique = sys.motion_unique;
       c.force_unique = sys.force.unique();
-      c.margin = lp.smallest_inequality(w->x);
-      if (!x.constant_along_flow && c.margin && !(*c.margin > Tolerance<S>::absolute(S(S(1) + sys.force_scale + sys.motion_scale))))
-        g.decided = false;  // admissible only by a quantity that is zero now: its trend decides
-      // Invariant: the chosen force meets its inequalities (exactly in rational).
-      RBHD_ASSERT(!c.margin || !(*c.margin < -Tolerance<S>::absolute(S(S(1) + sys.force_scale + sys.motion_scale))));
+      c.margin = lp.smallest_inequality(y);
+      // Invariant: a candidate admitted at order 0 meets its inequalities (exactly in rational).
+      RBHD_ASSERT(!w || !c.margin || !(*c.margin < -Tolerance<S>::absolute(S(S(1) + sys.force_scale + sys.motion_scale))));
       g.admissible.push_back(std::move(c));
     });
   });
@@ -76,29 +101,33 @@ template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I) {
     if (c.mode == I) g.stays = true;
     else if (std::find(g.next.begin(), g.next.end(), c.mode) == g.next.end()) g.next.push_back(c.mode);
   }
-  g.outlet = detail::outlet_at(x, I);  // the state was checked above
+  const detail::Outlet o = detail::outlet_at(x, I, max_trend_order);  // the state was checked above
+  g.outlet = o.outlet;
+  g.trend_order = std::max(g.trend_order, o.order);
+  if (!o.decided) g.decided = false;
   return g;
 }
 
-template <class S> bool outlet(const Snapshot<S>& x, Mode I) {
+template <class S> bool outlet(const Snapshot<S>& x, Mode I, int max_trend_order) {
   detail::require_in_domain(x, I);
-  return detail::outlet_at(x, I);
+  return detail::outlet_at(x, I, max_trend_order).outlet;
 }
 
 namespace detail {
-template <class S> bool outlet_at(const Snapshot<S>& x, Mode I) {
+template <class S> Outlet outlet_at(const Snapshot<S>& x, Mode I, int max_trend_order) {
   const ConstraintSet& K = x.constraints();
   const Mode T = touching(x);
   Mode resting;  // touching normals outside I at zero velocity: their trend is the acceleration's
   for (auto k : T.minus(I).indices()) {
     const int v = x.velocity_sign(k);
-    if (v < 0) return true;  // impact
+    if (v < 0) return {true, true, 0};  // impact
     if (v == 0) resting = resting.with(k);
   }
   Mode free_rows;  // sliding rows of I at zero velocity: either direction may continue
   for (auto i : sliding_rows(K, I, x.sliding).indices())
     if (x.velocity_sign(i) == 0) free_rows = free_rows.with(i);
-  bool continues = false;
+  Outlet o;
+  bool continues = false, open = false;  // some slip continues; some slip's trends were still zero
   detail::for_each_slip(free_rows, detail::slip_outside(x, I, free_rows), [&](const Slip& slip) {
     const ContactSystem<S> sys = contact_system(x, I, slip, Case::non_impulsive);
     if (continues || !sys.force.consistent) return;
@@ -111,9 +140,28 @@ template <class S> bool outlet_at(const Snapshot<S>& x, Mode I) {
                   S(dot_scale<S>(x.A.row(kk).transpose(), Vec<S>::Constant(x.n(), sys.motion_scale)) +
                     abs_value(S(x.Adot_qd[kk]))));
     }
-    continues = lp.solve().has_value();
+    const auto w = lp.solve();
+    if (!w) return;  // some force or resting normal is negative at order 0
+    if (!detail::zero_at_order_0(x, lp.smallest_inequality(w->x), sys)) {
+      continues = true;
+      return;
+    }
+    if (!x.along || !sys.force.unique()) {  // a zero at order 0 whose trend is not read
+      open = true;
+      return;
+    }
+    std::vector<std::pair<Eigen::Index, S>> weak;
+    for (auto k : resting.indices()) weak.emplace_back(static_cast<Eigen::Index>(k), S(1));
+    const TrendDecision t = decide_by_trends(x, sys, {}, weak, max_trend_order);
+    o.order = std::max(o.order, t.order);
+    if (!t.decided) open = true;
+    else if (t.holds) continues = true;
   });
-  return !continues;
+  // Read "the state leaves I" where no slip continues for sure; a zero still open counts as
+  // continuing (⪰ 0 holds), undecided.
+  o.outlet = !continues && !open;
+  o.decided = continues || !open;
+  return o;
 }
 }  // namespace detail
 

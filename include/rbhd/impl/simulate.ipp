@@ -453,13 +453,14 @@ template <Model Mdl> class Execution {
         return;
       }
       const Snapshot<S> s = snap(r_.t, r_.x);
-      GuardResult<S> g = guard(s, r_.mode);
+      // Trends at order 0 only: the guard's jets hold u constant, while an execution's u(t) moves.
+      GuardResult<S> g = guard(s, r_.mode, 0);
       // A force event is an order-0 tie (λ_k = 0 and the gap's acceleration 0): the first-order trend
       // decides, read by the guard at the look-ahead state on I's flow. A chain at such an instant has
       // no impact, so its resets are identities and every step of it is decided there too.
       if (chain == 0 && ahead && g.kind == Case::non_impulsive && g.stays) by_trend = true;
       if (by_trend) {
-        GuardResult<S> later = guard(snap(ahead->first, ahead->second), r_.mode);
+        GuardResult<S> later = guard(snap(ahead->first, ahead->second), r_.mode, 0);
         RBHD_THROW_UNLESS(chain > 0 || !later.stays, "step_failure",
                           "at t = " << to_string(r_.t) << " a " << to_string(cause) << " of '" << K_[*constraint].name
                                     << "' crosses zero, yet mode " << K_.label(r_.mode) << " stays admissible after it");

@@ -36,12 +36,18 @@ template <class T> struct IsDual : std::false_type {};
 template <class T> struct IsDual<Dual<T>> : std::true_type {};
 template <class T> inline constexpr bool is_dual_v = IsDual<T>::value;
 
-/// A constant of type T (a base scalar or a nested dual): every derivative part is zero.
+/// Jets (rbhd/model/jet.hpp) are the other layer of the number tower: S, Jet<S>, Dual<Jet<S>>, …
+template <class T> struct IsJet : std::false_type {};
+template <class T> inline constexpr bool is_jet_v = IsJet<T>::value;
+
+/// A constant of type T (a base scalar, a jet or a nested dual): every derivative part is zero.
 template <class T> T lift(const typename BaseScalar<T>::type& c) {
   if constexpr (is_dual_v<T>) {
     using U = typename T::value_type;
     using B = typename BaseScalar<T>::type;
     return T{lift<U>(c), lift<U>(B(0))};
+  } else if constexpr (is_jet_v<T>) {
+    return T(lift<typename T::value_type>(c));
   } else {
     return T(c);
   }
@@ -54,6 +60,8 @@ template <class T> Dual<T> variable(T v, T d) { return Dual<T>{std::move(v), std
 template <class T> const typename BaseScalar<T>::type& base_value(const T& x) {
   if constexpr (is_dual_v<T>) {
     return base_value(x.v);
+  } else if constexpr (is_jet_v<T>) {
+    return base_value(x.c.front());
   } else {
     return x;
   }

@@ -6,7 +6,9 @@
 #include "rbhd/core/scalar.hpp"
 
 #include <concepts>
+#include <functional>
 #include <map>
+#include <vector>
 
 namespace rbhd {
 
@@ -56,6 +58,14 @@ concept Model = Scalar<typename Mdl::Scalar> &&
       { Mdl::constant_along_flow } -> std::convertible_to<bool>;
     };
 
+/// The model along a curve through a state (MATH.md §5, trending orders): entry p of each list is the
+/// coefficient of t^p of M(q(t)), of f = Y − C qd − N at (t₀ + t, q(t), qd(t), u), and of A(q(t)).
+template <class S> struct ModelJet {
+  std::vector<Mat<S>> M;
+  std::vector<Vec<S>> f;
+  std::vector<Mat<S>> A;
+};
+
 /// Everything the components need at one (t, q, qd, u): the model evaluated once, validated.
 /// It refers to the model's constraint set (like a view): it must not outlive the model.
 template <class S> struct Snapshot {
@@ -70,6 +80,11 @@ template <class S> struct Snapshot {
   Vec<S> Adot_qd;    ///< Ȧ qd, |K|
   Vec<S> gap;        ///< a_{α(k)}(q), |K|
   Vec<S> mu;         ///< μ_k, |K|
+  /// For models that vary along the flow and can evaluate themselves on jets (LagrangianModel):
+  /// `along(t, u, q, qd)` as in LagrangianModel::along, with this snapshot's input `u`. Empty
+  /// otherwise; the guard then reads trends at order 0 only. It refers to the model.
+  Vec<S> u;
+  std::function<ModelJet<S>(const S&, const Vec<S>&, const std::vector<Vec<S>>&, const std::vector<Vec<S>>&)> along;
 
   const ConstraintSet& constraints() const { return *K; }
   Eigen::Index n() const { return q.size(); }
@@ -124,6 +139,12 @@ Snapshot<typename Mdl::Scalar> snapshot(const Mdl& m, const State<typename Mdl::
   s.Adot_qd = m.rows_dot_qd(x.q, x.qd);
   s.gap = m.gaps(x.q);
   const std::size_t k = s.K->size();
+  if constexpr (!Mdl::constant_along_flow && requires { m.along(in.t, u, std::vector<Vec<S>>{}, std::vector<Vec<S>>{}); }) {
+    s.u = u;
+    s.along = [&m](const S& t, const Vec<S>& w, const std::vector<Vec<S>>& q, const std::vector<Vec<S>>& qd) {
+      return m.along(t, w, q, qd);
+    };
+  }
   s.mu = Vec<S>::Zero(static_cast<Eigen::Index>(k));
   for (std::size_t i = 0; i < k; ++i) s.mu[static_cast<Eigen::Index>(i)] = m.friction(i);
   RBHD_DEMAND(s.A.rows() == static_cast<Eigen::Index>(k) && s.A.cols() == n);
