@@ -59,6 +59,7 @@ rbhd_cli_test(transitions "transitions ${chapter}" -DGOLDEN=${golden}/chapter_tr
 rbhd_cli_test(achievable "achievable ${chapter} --u 0,-10 --scalar rational" -DGOLDEN=${golden}/chapter_achievable_gravity.txt)
 rbhd_cli_test(guard "guard ${chapter} --mode 1 --q -1,1 --qd -5,0 --scalar rational" -DGOLDEN=${golden}/chapter_guard_1_4.txt)
 rbhd_cli_test(guard_json "guard ${chapter} --mode 1 --q -1,1 --qd -5,0 --scalar rational --json" -DGOLDEN=${golden}/chapter_guard_1_4.json)
+rbhd_cli_test(guard_trend "guard ${PROJECT_SOURCE_DIR}/examples/models/bead.json --mode circle --q 0,1 --qd 1,0 --scalar rational" -DGOLDEN=${golden}/bead_guard_trend.txt)
 rbhd_cli_test(reset "reset ${chapter} --from 1 --to 4 --q -1,1 --qd -5,0 --scalar rational" -DGOLDEN=${golden}/chapter_reset_1_4.txt)
 rbhd_cli_test(outside_domain "flow ${chapter} --mode 1 --q 0,0 --qd 0,0" -DEXPECT_RC=1 "-DSTDERR_MATCH=state_not_in_domain")
 rbhd_cli_test(missing_model "modes ${CMAKE_CURRENT_SOURCE_DIR}/golden/no_such_model.json" -DEXPECT_RC=2 "-DSTDERR_MATCH=cannot read")

@@ -83,6 +83,44 @@ TEST(Jet, ModelAlongACurveMatchesTheSnapshotAndCentralDifferences) {
   EXPECT_TRUE(close(J.f[2], second(sp.f, s0.f, sm.f)));
 }
 
+// The jet of a sliding flow with Coriolis terms and friction (the two-link arm's tip sliding up the
+// wall, s = +1) against the flow itself: λ and the sliding velocity at the states q(±h), qd(±h) of
+// the jet's own Taylor polynomial, by central differences in mp100.
+TEST(Jet, FlowJetMatchesTheFlowAlongItsTaylorPolynomial) {
+  using S = mp100;
+  const ExpressionModel<S> m(load_model(std::string(RBHD_MODELS) + "/two_link_arm.json"));
+  const ConstraintSet& K = m.constraints();
+  const Mode wall = K.mode({"wall"});
+  const Slip up{{1, 1}};
+  const S pi = boost::math::constants::pi<S>();
+  const State<S> x0{Vec<S>((Vec<S>(2) << S(0), S(pi / 3)).finished()), vec<S>({"1", "-1"})};  // tip at x = 3/2
+  const Vec<S> u = vec<S>({"0.3", "-0.2"});
+  const S t0 = v<S>("0.25");
+  const Snapshot<S> s = snapshot(m, x0, Input<S>{t0, u});
+  const FlowJet<S> jet = flow_jet(s, contact_system(s, wall, up, Case::non_impulsive), 6);
+  const auto on_jet = [&](const S& h) {
+    State<S> x{Vec<S>::Zero(2), Vec<S>::Zero(2)};
+    S hp(1);
+    for (std::size_t p = 0; p < jet.q.size(); ++p, hp *= h) {
+      x.q += hp * jet.q[p];
+      if (p < jet.qd.size()) x.qd += hp * jet.qd[p];
+    }
+    const FlowResult<S> F = flow(m, wall, x, Input<S>{S(t0 + h), u}, up);
+    return std::pair{F.lambda[0], S(m.rows(x.q).row(1).dot(x.qd))};
+  };
+  const S h = v<S>("1e-20");
+  const auto [l0, w0] = on_jet(S(0));
+  const auto [lp, wp] = on_jet(h);
+  const auto [lm, wm] = on_jet(S(-h));
+  const S tol = v<S>("1e-30");
+  EXPECT_LT(abs_value(S(l0 - jet.force[0][0])), tol);
+  EXPECT_LT(abs_value(S((lp - lm) / (2 * h) - jet.force[1][0])), tol);
+  EXPECT_LT(abs_value(S((lp - 2 * l0 + lm) / (2 * h * h) - jet.force[2][0])), tol);
+  EXPECT_LT(abs_value(S((wp - wm) / (2 * h) - jet.velocity[1][1])), tol);
+  EXPECT_LT(abs_value(S((wp - 2 * w0 + wm) / (2 * h * h) - jet.velocity[2][1])), tol);
+  EXPECT_GT(abs_value(jet.force[2][0]), S(1e-3));  // the check is not vacuous
+}
+
 // A bead outside the unit circle x² + y² ≥ 1, m = 1, gravity g = 1 (C++ Lagrangian model).
 template <class S> struct Bead {
   ConstraintSet K = [] {

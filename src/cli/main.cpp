@@ -94,6 +94,10 @@ void print_text(const std::string& op, const json& a, const rbhd::ConstraintSet&
         << vec_text(c[iv ? "qd_plus" : "qdd"]) << (c["force_unique"].get<bool>() ? "" : " (force not unique)") << "\n";
     if (a["admissible"].empty()) o << "  none: no admissible mode (inconsistent)\n";
     o << "stays: " << (a["stays"].get<bool>() ? "yes" : "no") << ", outlet: " << (a["outlet"].get<bool>() ? "yes" : "no") << "\n";
+    const int order = a["trend_order"].get<int>();
+    if (order > 0 || !a["trend_decided"].get<bool>())
+      o << "trends read to order " << order
+        << (a["trend_decided"].get<bool>() ? "" : "; still zero there, so the answer is provisional") << "\n";
   } else if (op == "simulate") {
     const auto text = [](const json& x) { return x.is_string() ? x.get<std::string>() : x.dump(); };
     for (const auto& e : a["events"]) {

@@ -50,8 +50,8 @@ template <class S> struct GuardResult {
   bool decided = true;
 };
 
-/// The guard at a state of D_I, with trends read up to `max_trend_order` (≥ 0). Errors: not_a_mode,
-/// state_not_in_domain.
+/// The guard at a state of D_I, with trends read up to `max_trend_order` (0: order 0 only, exactly the
+/// order-0 LP). Errors: not_a_mode, state_not_in_domain.
 template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order = default_trend_order);
 
 /// The outlet (8): some normal trending negative (an impact, or a touching normal at zero velocity

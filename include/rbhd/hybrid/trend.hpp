@@ -30,6 +30,8 @@ inline constexpr int default_trend_order = 6;
 
 /// The Taylor jet of the flow of a contact system, to order P.
 template <class S> struct FlowJet {
+  std::vector<Vec<S>> q;               ///< q_p, p = 0 … P + 2: the motion q(t) = Σ q_p tᵖ + O(t^{P+3})
+  std::vector<Vec<S>> qd;              ///< v_p, p = 0 … P + 1
   std::vector<Vec<S>> force;           ///< λ_p, p = 0 … P (J's order)
   std::vector<S> force_scale;          ///< the tolerance scale of λ_p
   std::vector<Vec<S>> velocity;        ///< w_p, p = 0 … P + 1: A(q(t)) qd(t), one entry per constraint

@@ -73,7 +73,7 @@ template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_tr
           tie = relaxed.solve().has_value();
         }
       }
-      if (tie && x.along && sys.force.unique()) {
+      if (tie && max_trend_order > 0 && x.along && sys.force.unique()) {
         std::vector<std::pair<Eigen::Index, S>> separating;
         for_each_separating_row(x, g.scope, J, slip, [&](Eigen::Index k, const S& sigma) { separating.emplace_back(k, sigma); });
         const TrendDecision t = decide_by_trends(x, sys, separating, {}, max_trend_order);
@@ -81,7 +81,7 @@ template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_tr
         g.trend_order = std::max(g.trend_order, t.order);
         if (!t.decided) g.decided = false;
       } else if (tie) {
-        g.decided = false;  // a set of forces, or no jet: the trends are not read
+        g.decided = false;  // order 0 only, a set of forces, or no jet: the trends are not read
       }
       if (!admit) return;
       Candidate<S> c;
@@ -146,7 +146,7 @@ template <class S> Outlet outlet_at(const Snapshot<S>& x, Mode I, int max_trend_
       continues = true;
       return;
     }
-    if (!x.along || !sys.force.unique()) {  // a zero at order 0 whose trend is not read
+    if (max_trend_order == 0 || !x.along || !sys.force.unique()) {  // a zero at order 0 whose trend is not read
       open = true;
       return;
     }

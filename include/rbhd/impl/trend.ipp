@@ -59,6 +59,8 @@ template <class S> FlowJet<S> flow_jet(const Snapshot<S>& x, const ContactSystem
     jet.velocity.push_back(std::move(w));
     jet.velocity_scale.push_back(std::move(scale));
   }
+  jet.q = std::move(q);
+  jet.qd = std::move(v);
   return jet;
 }
 
