@@ -1,6 +1,7 @@
 // Throughput of the oracle (issue "Model files…", §6): guard requests on chapter.json and flow
-// requests on two_link_arm.json, in double, answered in-process by Oracle::answer_line (parsing the
-// JSON line, answering, serialising). Run: ./build/rbhd_bench examples/models  [seconds per case]
+// requests on two_link_arm.json, in double, answered in-process by Oracle::answer_text as `rbhd
+// query` answers each line (reading the JSON line, answering, writing the answer line).
+// Run: ./build/rbhd_bench examples/models  [seconds per case]
 #include "rbhd/io/oracle.hpp"
 
 #include <chrono>
@@ -13,10 +14,15 @@ namespace {
 double rate(rbhd::Oracle& o, const std::vector<std::string>& lines, double seconds) {
   using clock = std::chrono::steady_clock;
   std::size_t answered = 0, bytes = 0;
+  std::string text;
   const auto start = clock::now();
   double elapsed = 0;
   while (elapsed < seconds) {
-    for (const auto& l : lines) bytes += o.answer_line(l).dump().size();
+    for (const auto& l : lines) {
+      text.clear();
+      o.answer_text(l, text);
+      bytes += text.size();
+    }
     answered += lines.size();
     elapsed = std::chrono::duration<double>(clock::now() - start).count();
   }

@@ -10,6 +10,7 @@ std::size_t ConstraintSet::add_normal(const std::string& name) {
     RBHD_THROW_UNLESS(c.name != name, "model_invalid", "constraint name '" << name << "' is repeated");
   RBHD_THROW_UNLESS(items_.size() < 64, "model_invalid", "at most 64 constraints are supported");
   items_.push_back({name, Kind::normal, items_.size()});
+  normals_ = normals_.with(items_.size() - 1);
   return items_.size() - 1;
 }
 
@@ -20,6 +21,7 @@ std::size_t ConstraintSet::add_tangential(const std::string& name, const std::st
   std::size_t i = add_normal(name);
   items_[i].kind = Kind::tangential;
   items_[i].alpha = a;
+  normals_ = normals_.without(i);
   return i;
 }
 
@@ -28,15 +30,6 @@ std::size_t ConstraintSet::index(const std::string& name) const {
     if (items_[i].name == name) return i;
   RBHD_THROW_UNLESS(false, "unknown_constraint", "no constraint is named '" << name << "'");
 }
-
-Mode ConstraintSet::normals() const {
-  Mode m;
-  for (std::size_t i = 0; i < size(); ++i)
-    if (is_normal(i)) m = m.with(i);
-  return m;
-}
-
-Mode ConstraintSet::tangentials() const { return all().minus(normals()); }
 
 Mode ConstraintSet::alpha(Mode I) const {
   Mode m;

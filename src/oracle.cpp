@@ -4,6 +4,9 @@
 #include "rbhd/rbhd.hpp"
 #include "rbhd/solve/witness.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <optional>
 #include <tuple>
 
@@ -37,6 +40,151 @@ json slips(const ConstraintSet& K, const Slip& s) {
   json o = json::object();
   for (const auto& [i, sign] : s) o[K[i].name] = sign;
   return o;
+}
+
+// JSON text written directly, byte for byte as nlohmann::json::dump() writes the same values (the
+// guard's answer, the hot path of `rbhd query`): objects in std::map order of their keys, strings
+// escaped as dump escapes them, doubles as its dump_float writes them (Grisu2, "null" if not finite).
+
+/// Appends s as a JSON string.
+void put_string(std::string& o, const std::string& s) {
+  const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u >= 0x20 && u < 0x80 && c != '"' && c != '\\';
+  });
+  if (!plain) {
+    o += json(s).dump();  // escapes and UTF-8: nlohmann's own rules
+    return;
+  }
+  o += '"';
+  o += s;
+  o += '"';
+}
+template <class S> void put_number(std::string& o, const S& x) {
+  if constexpr (std::is_same_v<S, double>) {
+    if (!std::isfinite(x)) {
+      o += "null";
+      return;
+    }
+    std::array<char, 64> buf;  // the size of nlohmann's serializer buffer
+    const char* end = nlohmann::detail::to_chars(buf.data(), buf.data() + buf.size(), x);
+    o.append(buf.data(), static_cast<std::size_t>(end - buf.data()));
+  } else {
+    put_string(o, to_string(x));
+  }
+}
+template <class S> void put_numbers(std::string& o, const Vec<S>& v) {
+  o += '[';
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (i) o += ',';
+    put_number(o, v[i]);
+  }
+  o += ']';
+}
+void put_bool(std::string& o, bool b) { o += b ? "true" : "false"; }
+
+/// K's names as JSON text, for answers written directly: each name quoted and escaped, and the
+/// indices in the order of the names (a JSON object keyed by name is written in that order).
+struct NameText {
+  std::vector<std::string> quoted;
+  std::vector<std::size_t> sorted;
+  explicit NameText(const ConstraintSet& K) {
+    for (std::size_t i = 0; i < K.size(); ++i) {
+      quoted.push_back(json(K[i].name).dump());
+      sorted.push_back(i);
+    }
+    std::sort(sorted.begin(), sorted.end(), [&](std::size_t a, std::size_t b) { return K[a].name < K[b].name; });
+  }
+  /// names(K, I): an array in declaration order.
+  void names(std::string& o, Mode I) const {
+    o += '[';
+    bool first = true;
+    for (std::uint64_t b = I.bits(); b != 0; b &= b - 1) {
+      if (!first) o += ',';
+      first = false;
+      o += quoted[static_cast<std::size_t>(__builtin_ctzll(b))];
+    }
+    o += ']';
+  }
+  /// by_name(K, J, values): {name: value}, values[r] belonging to J's r-th row.
+  template <class S> void by_name(std::string& o, Mode J, const Vec<S>& values) const {
+    o += '{';
+    bool first = true;
+    for (std::size_t k : sorted) {
+      if (!J.contains(k)) continue;
+      if (!first) o += ',';
+      first = false;
+      o += quoted[k];
+      o += ':';
+      const int r = Mode(J.bits() & ((std::uint64_t{1} << k) - 1)).size();  // k's position in J
+      put_number(o, values[r]);
+    }
+    o += '}';
+  }
+  /// slips(K, s): {name: ±1}.
+  void slips(std::string& o, const Slip& s) const {
+    o += '{';
+    bool first = true;
+    for (std::size_t k : sorted) {
+      const auto it = s.find(k);
+      if (it == s.end()) continue;
+      if (!first) o += ',';
+      first = false;
+      o += quoted[k];
+      o += ':';
+      o += std::to_string(it->second);
+    }
+    o += '}';
+  }
+};
+
+/// The guard's answer object, {"admissible": …, "ok": true, …}, with `id` (JSON text) if given.
+template <class S> void put_guard(std::string& o, const NameText& K, const GuardResult<S>& g, const std::string* id) {
+  const bool iv = g.kind == Case::impulsive;
+  o += "{\"admissible\":[";
+  for (std::size_t i = 0; i < g.admissible.size(); ++i) {
+    const Candidate<S>& c = g.admissible[i];
+    if (i) o += ',';
+    o += "{\"force_unique\":";
+    put_bool(o, c.force_unique);
+    o += iv ? ",\"impulse\":" : ",\"lambda\":";
+    K.by_name(o, c.mode, c.force);
+    o += ",\"margin\":";
+    if (c.margin) put_number(o, *c.margin);
+    else o += "null";
+    o += ",\"mode\":";
+    K.names(o, c.mode);
+    o += ",\"motion_unique\":";
+    put_bool(o, c.motion_unique);
+    o += iv ? ",\"qd_plus\":" : ",\"qdd\":";
+    put_numbers(o, c.motion);
+    o += ",\"slip\":";
+    K.slips(o, c.slip);
+    o += '}';
+  }
+  o += iv ? "],\"case\":\"impulsive\"" : "],\"case\":\"non-impulsive\"";
+  if (id) {
+    o += ",\"id\":";
+    o += *id;
+  }
+  o += ",\"in_domain\":true,\"next\":[";
+  for (std::size_t i = 0; i < g.next.size(); ++i) {
+    if (i) o += ',';
+    K.names(o, g.next[i]);
+  }
+  o += "],\"ok\":true,\"outlet\":";
+  put_bool(o, g.outlet);
+  o += ",\"scope\":";
+  K.names(o, g.scope);
+  o += ",\"stays\":";
+  put_bool(o, g.stays);
+  o += ",\"touching\":";
+  K.names(o, g.touching);
+  o += ",\"trend_decided\":";
+  put_bool(o, g.decided);
+  o += ",\"trend_order\":";
+  o += std::to_string(g.trend_order);
+  o += '}';
 }
 
 std::string text_of(const json& j, const std::string& field) {
@@ -100,6 +248,118 @@ Slip slip_of(const ConstraintSet& K, const json& req) {
   return s;
 }
 
+/// The fields of a request that a guard in double reads, taken from nlohmann's SAX parser without
+/// building a JSON tree (Oracle::answer_text). `simple` turns false at anything else that matters —
+/// a repeated field, a field of an unexpected type, an array in an array, a line that is not one
+/// object — and the line then takes the general way, json::parse and answer(), which gives every
+/// such line its answer (or error) as before. Kept between lines to reuse its storage.
+class GuardFields {
+ public:
+  enum Field : unsigned { none, op, scalar, mode, q, qd, u, t, id, other };
+  /// A number of q, qd or u as the JSON line gives it: an integer, a float, or a string to parse.
+  struct Entry {
+    enum Kind { integer, unsigned_integer, floating, text } kind;
+    std::int64_t i = 0;
+    std::uint64_t n = 0;
+    double x = 0;
+    std::string s;
+  };
+
+  /// Reads `line`; false if it is not simple (or not JSON).
+  bool read(const std::string& line) {
+    simple_ = true;
+    depth_ = 0;
+    seen_ = 0;
+    field_ = none;
+    op_.clear();
+    scalar_.clear();
+    mode_.clear();
+    for (auto* v : {&q_, &qd_, &u_}) v->clear();
+    t_ = json();
+    id_ = json();
+    return json::sax_parse(line, this) && simple_;
+  }
+  bool has(Field f) const { return (seen_ >> f) & 1u; }
+  const std::string& op_name() const { return op_; }
+  const std::string& scalar_name() const { return scalar_; }
+  const std::vector<std::string>& mode_names() const { return mode_; }
+  const std::vector<Entry>& entries(Field f) const { return f == q ? q_ : f == qd ? qd_ : u_; }
+  const json& t_value() const { return t_; }
+  const json& id_value() const { return id_; }
+
+  // The SAX interface (nlohmann::json_sax). Depth 1 is the request object, depth 2 an array in it.
+  bool null() { return scalar_value(json()); }
+  bool boolean(bool b) { return scalar_value(json(b)); }
+  bool number_integer(std::int64_t v) { return number(Entry{Entry::integer, v, 0, 0, {}}, json(v)); }
+  bool number_unsigned(std::uint64_t v) { return number(Entry{Entry::unsigned_integer, 0, v, 0, {}}, json(v)); }
+  bool number_float(double v, const std::string&) { return number(Entry{Entry::floating, 0, 0, v, {}}, json(v)); }
+  bool string(std::string& v) {
+    if (depth_ == 0) simple_ = false;
+    if (depth_ == 1) {
+      if (field_ == op) op_ = v;
+      else if (field_ == scalar) scalar_ = v;
+      else if (field_ == t || field_ == id) (field_ == t ? t_ : id_) = v;
+      else if (field_ != other) simple_ = false;  // mode, q, qd or u not an array
+    } else if (in_list()) {
+      if (field_ == mode) mode_.push_back(v);
+      else list().push_back(Entry{Entry::text, 0, 0, 0, v});
+    }
+    return true;
+  }
+  bool binary(json::binary_t&) { return simple_ = false; }
+  bool start_object(std::size_t) {
+    if (depth_ == 0 && seen_ != 0) simple_ = false;  // a second value after the object
+    if (depth_ >= 1 && field_ != other) simple_ = false;  // an object where a request field is read
+    ++depth_;
+    seen_ |= 1u;  // the request object has started
+    return true;
+  }
+  bool key(std::string& k) {
+    if (depth_ != 1) return true;
+    field_ = k == "op" ? op : k == "scalar" ? scalar : k == "mode" ? mode : k == "q" ? q : k == "qd" ? qd : k == "u" ? u
+           : k == "t" ? t : k == "id" ? id : other;
+    if (field_ != other && has(field_)) simple_ = false;  // repeated: json::parse keeps the last
+    seen_ |= 1u << field_;
+    return true;
+  }
+  bool end_object() { return --depth_, true; }
+  bool start_array(std::size_t) {
+    if (depth_ == 0 || (depth_ == 1 && field_ != other && field_ != mode && field_ != q && field_ != qd && field_ != u) ||
+        in_list())
+      simple_ = false;  // not an object, an array where one value is read, or an array in a list
+    ++depth_;
+    return true;
+  }
+  bool end_array() { return --depth_, true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return simple_ = false; }
+
+ private:
+  /// Inside the array of mode, q, qd or u.
+  bool in_list() const { return depth_ == 2 && (field_ == mode || field_ == q || field_ == qd || field_ == u); }
+  std::vector<Entry>& list() { return field_ == q ? q_ : field_ == qd ? qd_ : u_; }
+  bool scalar_value(json v) {
+    if (depth_ == 0) simple_ = false;
+    else if (depth_ == 1 && field_ == id) id_ = std::move(v);
+    else if ((depth_ == 1 && field_ != other) || in_list()) simple_ = false;  // the general way reports it
+    return true;
+  }
+  bool number(Entry e, json v) {
+    if (depth_ == 1 && field_ == t) t_ = std::move(v);
+    else if (in_list() && field_ != mode) list().push_back(std::move(e));
+    else return scalar_value(std::move(v));
+    return true;
+  }
+
+  bool simple_ = true;
+  int depth_ = 0;
+  unsigned seen_ = 0;  // bit 0: the object started; bit f: field f was read
+  Field field_ = none;
+  std::string op_, scalar_;
+  std::vector<std::string> mode_;
+  std::vector<Entry> q_, qd_, u_;
+  json t_, id_;
+};
+
 template <class S> struct Models {
   std::optional<PolyhedralModel<S>> polyhedral;
   std::optional<ExpressionModel<S>> expressions;
@@ -109,7 +369,10 @@ template <class S> struct Models {
 }  // namespace
 
 struct Oracle::Impl {
+  explicit Impl(ModelSpec s) : spec(std::move(s)), names_text(spec.K) {}
   ModelSpec spec;
+  NameText names_text;
+  GuardFields fields;  // answer_text's reader, reused between lines
   std::optional<SearchedModes<double>> searched;  // 𝒥 of a nonlinear model, by witness search
   std::tuple<Models<double>, Models<mp50>, Models<mp100>, Models<rational>> models;
 
@@ -246,20 +509,9 @@ struct Oracle::Impl {
     } else if (op == "guard") {
       const Mode I = mode_of(K, req, "mode");
       return with_model<S>([&](const auto& model) {
-        const auto g = guard(model, I, x(), in());
-        const bool iv = g.kind == Case::impulsive;
-        json o{{"in_domain", true}, {"case", iv ? "impulsive" : "non-impulsive"}, {"scope", names(K, g.scope)},
-               {"touching", names(K, g.touching)}, {"admissible", json::array()}, {"stays", g.stays},
-               {"next", json::array()}, {"outlet", g.outlet}, {"trend_order", g.trend_order},
-               {"trend_decided", g.decided}};
-        for (const auto& c : g.admissible)
-          o["admissible"].push_back({{"mode", names(K, c.mode)}, {"slip", slips(K, c.slip)},
-                                     {iv ? "impulse" : "lambda", by_name(K, c.mode, c.force)},
-                                     {iv ? "qd_plus" : "qdd", numbers(c.motion)},
-                                     {"motion_unique", c.motion_unique}, {"force_unique", c.force_unique},
-                                     {"margin", c.margin ? number(*c.margin) : json()}});
-        for (Mode J : g.next) o["next"].push_back(names(K, J));
-        return o;
+        std::string text;  // one writer for both paths: answer_text writes the same object directly
+        put_guard(text, names_text, guard(model, I, x(), in()), nullptr);
+        return json::parse(text);
       });
     } else if (op == "simulate") {
       if constexpr (ScalarTraits<S>::is_exact) {
@@ -274,6 +526,47 @@ struct Oracle::Impl {
       throw Error("unknown_op", "unknown op '" + op + "' (modes, transitions, achievable, domain, flow, reset, guard, simulate, check)");
     }
     return r;
+  }
+
+  /// answer_text's fast path: a guard request in double, read by `fields` and answered as text.
+  /// False (and nothing written) unless `line` is such a request and its answer is not an error; the
+  /// general way then answers it, so errors keep their order of checks and their messages.
+  bool guard_text(const std::string& line, std::string& out) {
+    using F = GuardFields;
+    if (line.find("guard") == std::string::npos) return false;  // no need to read other ops twice
+    if (!fields.read(line) || !fields.has(F::op) || fields.op_name() != "guard" ||
+        (fields.has(F::scalar) && fields.scalar_name() != "double") || !fields.has(F::mode) || !fields.has(F::q) ||
+        !fields.has(F::qd))
+      return false;
+    const auto sized = [&](F::Field f, Eigen::Index size) { return static_cast<Eigen::Index>(fields.entries(f).size()) == size; };
+    if (!sized(F::q, spec.n()) || !sized(F::qd, spec.n()) || (fields.has(F::u) && !sized(F::u, spec.p()))) return false;
+    const auto vector = [&](F::Field f) {  // as vector_of<double> reads the JSON values
+      const auto& entries = fields.entries(f);
+      Vec<double> v(static_cast<Eigen::Index>(entries.size()));
+      for (std::size_t i = 0; i < entries.size(); ++i) {
+        const F::Entry& e = entries[i];
+        v[static_cast<Eigen::Index>(i)] = e.kind == F::Entry::integer            ? static_cast<double>(e.i)
+                                          : e.kind == F::Entry::unsigned_integer ? static_cast<double>(e.n)
+                                          : e.kind == F::Entry::floating         ? e.x
+                                                                                 : parse_scalar<double>(e.s);
+      }
+      return v;
+    };
+    try {
+      Mode I;
+      for (const auto& name : fields.mode_names()) I = I.with(spec.K.index(name));
+      const State<double> x{vector(F::q), vector(F::qd)};
+      Input<double> in;
+      if (fields.has(F::t)) in.t = parse_scalar<double>(text_of(fields.t_value(), "t"));
+      in.u = fields.has(F::u) ? vector(F::u) : Vec<double>::Zero(spec.p());
+      Models<double>& m = get<double>();
+      const GuardResult<double> g = m.polyhedral ? guard(*m.polyhedral, I, x, in) : guard(*m.expressions, I, x, in);
+      const std::string id = fields.id_value().is_null() ? std::string() : fields.id_value().dump();
+      put_guard(out, names_text, g, id.empty() ? nullptr : &id);
+      return true;
+    } catch (const std::exception&) {
+      return false;  // an error answer: the general way gives it
+    }
   }
 
   /// The execution (rbhd/hybrid/simulate.hpp) from (mode, q, qd) at t with the constant input u,
@@ -389,7 +682,7 @@ struct Oracle::Impl {
   }
 };
 
-Oracle::Oracle(ModelSpec spec) : impl_(std::make_unique<Impl>()) { impl_->spec = std::move(spec); }
+Oracle::Oracle(ModelSpec spec) : impl_(std::make_unique<Impl>(std::move(spec))) {}
 Oracle::~Oracle() = default;
 const ModelSpec& Oracle::spec() const { return impl_->spec; }
 
@@ -426,6 +719,10 @@ json Oracle::answer_line(const std::string& line) {
     return json{{"ok", false}, {"error", {{"code", "parse_error"}, {"message", std::string("malformed JSON: ") + e.what()}}}};
   }
   return answer(request);
+}
+
+void Oracle::answer_text(const std::string& line, std::string& out) {
+  if (!impl_->guard_text(line, out)) out += answer_line(line).dump();
 }
 
 }  // namespace rbhd

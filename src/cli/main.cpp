@@ -185,10 +185,14 @@ int main(int argc, char** argv) {
   }
   if (op == "query") {
     std::ios::sync_with_stdio(false);  // one answer line per request line, in order; a bad line never stops the stream
-    std::string line;
+    std::cin.tie(nullptr);             // no flush before every read: answers are flushed when the input runs dry
+    std::string line, answer;
     while (std::getline(std::cin, line)) {
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      std::cout << oracle->answer_line(line).dump() << '\n';
+      answer.clear();
+      oracle->answer_text(line, answer);
+      answer += '\n';
+      std::cout.write(answer.data(), static_cast<std::streamsize>(answer.size()));
       if (std::cin.rdbuf()->in_avail() <= 0) std::cout.flush();  // answer at once when the caller waits
     }
     return 0;

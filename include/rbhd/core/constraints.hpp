@@ -1,6 +1,8 @@
 // rbhd — the constraint set K = K_n ∪ K_t, the map α, and modes I ⊆ K (chapter §1; MATH.md §1).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +17,29 @@ struct Constraint {
   std::string name;
   Kind kind = Kind::normal;
   std::size_t alpha = 0;  ///< index of α(i) in K
+};
+
+/// The indices of a mode in declaration order, held in a fixed array (|K| ≤ 64), so that iterating
+/// over a mode allocates nothing; converts to a std::vector where one is kept.
+class ModeIndices {
+ public:
+  explicit ModeIndices(std::uint64_t bits) {
+    for (std::uint64_t b = bits; b != 0; b &= b - 1) items_[size_++] = static_cast<std::size_t>(__builtin_ctzll(b));
+  }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const std::size_t* begin() const { return items_.data(); }
+  const std::size_t* end() const { return items_.data() + size_; }
+  std::size_t operator[](std::size_t i) const { return items_[i]; }
+  std::size_t back() const { return items_[size_ - 1]; }
+  operator std::vector<std::size_t>() const { return {begin(), end()}; }
+  friend bool operator<(const ModeIndices& a, const ModeIndices& b) {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
+  }
+
+ private:
+  std::array<std::size_t, 64> items_{};
+  std::size_t size_ = 0;
 };
 
 /// A mode I ⊆ K as a bit set over K's declaration order (|K| ≤ 64).
@@ -38,12 +63,7 @@ class Mode {
   constexpr bool empty() const { return bits_ == 0; }
   int size() const { return __builtin_popcountll(bits_); }
   /// Indices in declaration order.
-  std::vector<std::size_t> indices() const {
-    std::vector<std::size_t> r;
-    r.reserve(static_cast<std::size_t>(size()));
-    for (std::uint64_t b = bits_; b != 0; b &= b - 1) r.push_back(static_cast<std::size_t>(__builtin_ctzll(b)));
-    return r;
-  }
+  ModeIndices indices() const { return ModeIndices(bits_); }
   friend constexpr bool operator==(Mode, Mode) = default;
   friend constexpr auto operator<=>(Mode a, Mode b) { return a.bits_ <=> b.bits_; }
 
@@ -76,8 +96,8 @@ class ConstraintSet {
   std::size_t index(const std::string& name) const;
 
   Mode all() const { return Mode(size() == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << size()) - 1); }
-  Mode normals() const;       ///< K_n
-  Mode tangentials() const;   ///< K_t
+  Mode normals() const { return normals_; }                     ///< K_n
+  Mode tangentials() const { return all().minus(normals_); }   ///< K_t
   /// α(I), the set of normals of I.
   Mode alpha(Mode I) const;
   /// α(I) ⊆ I (chapter eq. 1, "corresponding normals").
@@ -95,6 +115,7 @@ class ConstraintSet {
 
  private:
   std::vector<Constraint> items_;
+  Mode normals_;  ///< K_n, kept as constraints are added (the guard asks for it many times)
 };
 
 }  // namespace rbhd

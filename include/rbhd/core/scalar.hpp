@@ -117,8 +117,9 @@ template <class S> std::string to_string(const S& x);
 /// Throws Error("not_a_number") naming the text.
 template <class S> S parse_scalar(const std::string& text);
 
-/// Σ|a_i b_i|: the scale of the dot product a·b for Tolerance.
-template <class S> S dot_scale(const Vec<S>& a, const Vec<S>& b) {
+/// Σ|a_i b_i|: the scale of the dot product a·b for Tolerance. a and b may be any vector
+/// expressions (a row of A, transposed), read in place without a temporary copy.
+template <class S, class A, class B> S dot_scale(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
   S s(0);
   for (Eigen::Index i = 0; i < a.size(); ++i) s += abs_value(S(a[i] * b[i]));
   return s;

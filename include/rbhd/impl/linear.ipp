@@ -3,6 +3,7 @@
 #include "rbhd/core/error.hpp"
 #include "rbhd/solve/linear.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace rbhd {
@@ -20,7 +21,8 @@ template <class S> AffineSolution<S> solve_affine(const Mat<S>& A, const Vec<S>&
       S a = abs_value(S(T(i, j)));
       if (a > col_scale[j]) col_scale[j] = a;
     }
-  std::vector<Eigen::Index> pivot_col;  // pivot column of each pivot row
+  std::vector<Eigen::Index> pivot_col;  // pivot column of each pivot row, increasing
+  pivot_col.reserve(static_cast<std::size_t>(std::min(m, n)));
   Eigen::Index row = 0;
   for (Eigen::Index j = 0; j < n && row < m; ++j) {
     Eigen::Index best = -1;
@@ -57,12 +59,14 @@ template <class S> AffineSolution<S> solve_affine(const Mat<S>& A, const Vec<S>&
     if (!Tolerance<S>::is_zero(T(i, n), rhs_scale)) r.consistent = false;
   r.particular = Vec<S>::Zero(n);
   for (Eigen::Index k = 0; k < row; ++k) r.particular[pivot_col[k]] = T(k, n);
-  std::vector<bool> is_pivot(n, false);
-  for (auto c : pivot_col) is_pivot[c] = true;
   r.nullspace = Mat<S>::Zero(n, n - row);
   Eigen::Index f = 0;
+  std::size_t next_pivot = 0;
   for (Eigen::Index j = 0; j < n; ++j) {
-    if (is_pivot[j]) continue;
+    if (next_pivot < pivot_col.size() && pivot_col[next_pivot] == j) {
+      ++next_pivot;
+      continue;
+    }
     r.nullspace(j, f) = S(1);
     for (Eigen::Index k = 0; k < row; ++k) r.nullspace(pivot_col[k], f) = -T(k, j);
     ++f;

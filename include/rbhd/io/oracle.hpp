@@ -22,6 +22,10 @@ class Oracle {
   nlohmann::json answer(const nlohmann::json& request);
   /// The same for one line of text (a malformed line is a parse_error answer).
   nlohmann::json answer_line(const std::string& line);
+  /// The same as JSON text appended to `out` (no newline), byte for byte answer_line(line).dump().
+  /// A guard request in double is read and written without building JSON trees (the hot path of
+  /// `rbhd query`); every other line, and every error, goes through answer_line.
+  void answer_text(const std::string& line, std::string& out);
 
   const ModelSpec& spec() const;
 

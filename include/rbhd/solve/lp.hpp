@@ -22,7 +22,7 @@ template <class S> struct Feasible {
 
 template <class S> class LinearSystem {
  public:
-  explicit LinearSystem(Eigen::Index variables) : n_(variables) {}
+  explicit LinearSystem(Eigen::Index variables) : n_(variables) { rows_.reserve(8); }  // one allocation for a typical candidate
   Eigen::Index variables() const { return n_; }
   /// The rows a·x + c = 0, ≥ 0, > 0. `scale` is the size of the terms that formed a and c (for the
   /// tolerance policy, MATH.md §7); by default the size of a and c themselves.
