@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <optional>
+#include <string_view>
 #include <tuple>
 
 namespace rbhd {
@@ -248,36 +250,51 @@ Slip slip_of(const ConstraintSet& K, const json& req) {
   return s;
 }
 
-/// The fields of a request that a guard in double reads, taken from nlohmann's SAX parser without
-/// building a JSON tree (Oracle::answer_text). `simple` turns false at anything else that matters —
-/// a repeated field, a field of an unexpected type, an array in an array, a line that is not one
-/// object — and the line then takes the general way, json::parse and answer(), which gives every
-/// such line its answer (or error) as before. Kept between lines to reuse its storage.
+/// The fields of a request that a guard in double reads, from a line of the simple form
+/// {"key": value, …} — each value a string without escapes (ASCII), a number, true, false, null, or
+/// an array of such — read without building a JSON tree (Oracle::answer_text). Anything else —
+/// escapes, objects in the request, arrays in arrays, a repeated field, a field of an unexpected
+/// type, a number out of range, text that is not JSON — makes read() false, and the line then takes
+/// the general way, json::parse and answer(), which answers (or reports) it as before. A line read
+/// here is valid JSON, and its values are those json::parse reads. Kept between lines to reuse its
+/// storage.
 class GuardFields {
  public:
-  enum Field : unsigned { none, op, scalar, mode, q, qd, u, t, id, other };
+  enum Field : unsigned { op, scalar, mode, q, qd, u, t, id, other };
   /// A number of q, qd or u as the JSON line gives it: an integer, a float, or a string to parse.
   struct Entry {
-    enum Kind { integer, unsigned_integer, floating, text } kind;
+    enum Kind { integer, unsigned_integer, floating, text } kind = integer;
     std::int64_t i = 0;
     std::uint64_t n = 0;
     double x = 0;
     std::string s;
   };
 
-  /// Reads `line`; false if it is not simple (or not JSON).
+  /// Reads `line`; false unless it is one simple object (then the fields hold its values).
   bool read(const std::string& line) {
-    simple_ = true;
-    depth_ = 0;
+    p_ = line.data();
+    end_ = p_ + line.size();
     seen_ = 0;
-    field_ = none;
     op_.clear();
     scalar_.clear();
     mode_.clear();
     for (auto* v : {&q_, &qd_, &u_}) v->clear();
     t_ = json();
     id_ = json();
-    return json::sax_parse(line, this) && simple_;
+    if (!next('{')) return false;
+    if (!next('}')) {
+      do {
+        std::string_view key;
+        if (!next('"') || !string(key) || !next(':')) return false;
+        const Field f = field_of(key);
+        if (f != other && has(f)) return false;  // repeated: json::parse keeps the last
+        seen_ |= 1u << f;
+        if (!value(f)) return false;
+      } while (next(','));
+      if (!next('}')) return false;
+    }
+    space();
+    return p_ == end_;
   }
   bool has(Field f) const { return (seen_ >> f) & 1u; }
   const std::string& op_name() const { return op_; }
@@ -287,73 +304,135 @@ class GuardFields {
   const json& t_value() const { return t_; }
   const json& id_value() const { return id_; }
 
-  // The SAX interface (nlohmann::json_sax). Depth 1 is the request object, depth 2 an array in it.
-  bool null() { return scalar_value(json()); }
-  bool boolean(bool b) { return scalar_value(json(b)); }
-  bool number_integer(std::int64_t v) { return number(Entry{Entry::integer, v, 0, 0, {}}, json(v)); }
-  bool number_unsigned(std::uint64_t v) { return number(Entry{Entry::unsigned_integer, 0, v, 0, {}}, json(v)); }
-  bool number_float(double v, const std::string&) { return number(Entry{Entry::floating, 0, 0, v, {}}, json(v)); }
-  bool string(std::string& v) {
-    if (depth_ == 0) simple_ = false;
-    if (depth_ == 1) {
-      if (field_ == op) op_ = v;
-      else if (field_ == scalar) scalar_ = v;
-      else if (field_ == t || field_ == id) (field_ == t ? t_ : id_) = v;
-      else if (field_ != other) simple_ = false;  // mode, q, qd or u not an array
-    } else if (in_list()) {
-      if (field_ == mode) mode_.push_back(v);
-      else list().push_back(Entry{Entry::text, 0, 0, 0, v});
-    }
-    return true;
-  }
-  bool binary(json::binary_t&) { return simple_ = false; }
-  bool start_object(std::size_t) {
-    if (depth_ == 0 && seen_ != 0) simple_ = false;  // a second value after the object
-    if (depth_ >= 1 && field_ != other) simple_ = false;  // an object where a request field is read
-    ++depth_;
-    seen_ |= 1u;  // the request object has started
-    return true;
-  }
-  bool key(std::string& k) {
-    if (depth_ != 1) return true;
-    field_ = k == "op" ? op : k == "scalar" ? scalar : k == "mode" ? mode : k == "q" ? q : k == "qd" ? qd : k == "u" ? u
-           : k == "t" ? t : k == "id" ? id : other;
-    if (field_ != other && has(field_)) simple_ = false;  // repeated: json::parse keeps the last
-    seen_ |= 1u << field_;
-    return true;
-  }
-  bool end_object() { return --depth_, true; }
-  bool start_array(std::size_t) {
-    if (depth_ == 0 || (depth_ == 1 && field_ != other && field_ != mode && field_ != q && field_ != qd && field_ != u) ||
-        in_list())
-      simple_ = false;  // not an object, an array where one value is read, or an array in a list
-    ++depth_;
-    return true;
-  }
-  bool end_array() { return --depth_, true; }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return simple_ = false; }
-
  private:
-  /// Inside the array of mode, q, qd or u.
-  bool in_list() const { return depth_ == 2 && (field_ == mode || field_ == q || field_ == qd || field_ == u); }
-  std::vector<Entry>& list() { return field_ == q ? q_ : field_ == qd ? qd_ : u_; }
-  bool scalar_value(json v) {
-    if (depth_ == 0) simple_ = false;
-    else if (depth_ == 1 && field_ == id) id_ = std::move(v);
-    else if ((depth_ == 1 && field_ != other) || in_list()) simple_ = false;  // the general way reports it
+  static Field field_of(std::string_view k) {
+    return k == "op" ? op : k == "scalar" ? scalar : k == "mode" ? mode : k == "q" ? q : k == "qd" ? qd
+         : k == "u" ? u : k == "t" ? t : k == "id" ? id : other;
+  }
+  static bool is_list(Field f) { return f == mode || f == q || f == qd || f == u; }
+  static bool digit(char c) { return c >= '0' && c <= '9'; }
+  void space() {
+    while (p_ != end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\n' || *p_ == '\r')) ++p_;
+  }
+  /// Skips white space, then `c` if it is next.
+  bool next(char c) {
+    space();
+    if (p_ == end_ || *p_ != c) return false;
+    ++p_;
     return true;
   }
-  bool number(Entry e, json v) {
-    if (depth_ == 1 && field_ == t) t_ = std::move(v);
-    else if (in_list() && field_ != mode) list().push_back(std::move(e));
-    else return scalar_value(std::move(v));
+  /// The rest of a string after its opening quote: printable ASCII without escapes.
+  bool string(std::string_view& s) {
+    const char* start = p_;
+    while (p_ != end_ && *p_ != '"') {
+      const auto c = static_cast<unsigned char>(*p_);
+      if (c < 0x20 || c >= 0x80 || c == '\\') return false;
+      ++p_;
+    }
+    if (p_ == end_) return false;
+    s = std::string_view(start, static_cast<std::size_t>(p_++ - start));
     return true;
   }
+  /// A JSON number, typed as json::parse types it: an integer if it has no fraction or exponent and
+  /// fits std::int64_t (negative) or std::uint64_t, otherwise the nearest double (both round to
+  /// nearest, as strtod does).
+  bool number(Entry& e) {
+    const char* start = p_;
+    if (p_ != end_ && *p_ == '-') ++p_;
+    if (p_ == end_ || !digit(*p_)) return false;
+    if (*p_ == '0') ++p_;
+    else while (p_ != end_ && digit(*p_)) ++p_;
+    bool integral = true;
+    if (p_ != end_ && *p_ == '.') {
+      integral = false;
+      if (++p_ == end_ || !digit(*p_)) return false;
+      while (p_ != end_ && digit(*p_)) ++p_;
+    }
+    if (p_ != end_ && (*p_ == 'e' || *p_ == 'E')) {
+      integral = false;
+      if (++p_ != end_ && (*p_ == '+' || *p_ == '-')) ++p_;
+      if (p_ == end_ || !digit(*p_)) return false;
+      while (p_ != end_ && digit(*p_)) ++p_;
+    }
+    if (integral && *start == '-' && std::from_chars(start, p_, e.i).ec == std::errc()) e.kind = Entry::integer;
+    else if (integral && *start != '-' && std::from_chars(start, p_, e.n).ec == std::errc()) e.kind = Entry::unsigned_integer;
+    else if (std::from_chars(start, p_, e.x).ec == std::errc()) e.kind = Entry::floating;
+    else return false;  // out of range
+    return true;
+  }
+  static json json_of(const Entry& e) {
+    return e.kind == Entry::integer ? json(e.i) : e.kind == Entry::unsigned_integer ? json(e.n) : json(e.x);
+  }
+  /// true, false or null.
+  bool literal(json& v) {
+    const auto word = [&](std::string_view w) {
+      if (static_cast<std::size_t>(end_ - p_) < w.size() || std::string_view(p_, w.size()) != w) return false;
+      p_ += w.size();
+      return true;
+    };
+    if (word("true")) v = true;
+    else if (word("false")) v = false;
+    else if (word("null")) v = nullptr;
+    else return false;
+    return true;
+  }
+  /// The value of field f.
+  bool value(Field f) {
+    if (next('[')) {
+      if (!is_list(f) && f != other) return false;  // an array where one value is read
+      if (next(']')) return true;
+      do {
+        if (!element(f)) return false;
+      } while (next(','));
+      return next(']');
+    }
+    if (is_list(f)) return false;  // not an array: the general way reports it
+    std::string_view s;
+    Entry e;
+    json v;
+    if (next('"')) {
+      if (!string(s)) return false;
+      if (f == op) op_ = s;
+      else if (f == scalar) scalar_ = s;
+      else if (f == t) t_ = std::string(s);
+      else if (f == id) id_ = std::string(s);
+      return true;
+    }
+    if (number(e)) {
+      if (f == t) t_ = json_of(e);
+      else if (f == id) id_ = json_of(e);
+      return f == t || f == id || f == other;
+    }
+    if (literal(v)) {
+      if (f == id) id_ = std::move(v);
+      return f == id || f == other;
+    }
+    return false;
+  }
+  /// One element of the array of field f.
+  bool element(Field f) {
+    space();
+    std::string_view s;
+    Entry e;
+    json v;
+    if (next('"')) {
+      if (!string(s)) return false;
+      if (f == mode) mode_.emplace_back(s);
+      else if (f != other) list(f).push_back(Entry{Entry::text, 0, 0, 0, std::string(s)});
+      return true;
+    }
+    if (number(e)) {
+      if (f == mode) return false;  // not a name: the general way reports it
+      if (f != other) list(f).push_back(std::move(e));
+      return true;
+    }
+    return f == other && literal(v);
+  }
+  std::vector<Entry>& list(Field f) { return f == q ? q_ : f == qd ? qd_ : u_; }
 
-  bool simple_ = true;
-  int depth_ = 0;
-  unsigned seen_ = 0;  // bit 0: the object started; bit f: field f was read
-  Field field_ = none;
+  const char* p_ = nullptr;
+  const char* end_ = nullptr;
+  unsigned seen_ = 0;  // bit f: field f was read
   std::string op_, scalar_;
   std::vector<std::string> mode_;
   std::vector<Entry> q_, qd_, u_;

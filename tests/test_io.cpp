@@ -423,5 +423,63 @@ TEST(Oracle, SimulateCsvAndSvg) {
   EXPECT_THROW(write_svg(sink, no_points, o.spec()), Error);
 }
 
+TEST(Oracle, AnswerTextIsTheAnswerLineDumped) {
+  // answer_text reads guard requests in double and writes their answers without JSON trees; every
+  // line must get byte for byte answer_line(line).dump(): answers, errors, other ops, odd JSON.
+  Oracle chapter(load_model(model_path("chapter.json"))), floor(load_model(model_path("floor_friction.json")));
+  std::vector<std::string> lines = {
+      R"({"op":"guard","mode":["1"],"q":[-1,1],"qd":[-5,0]})",
+      R"({"op":"guard","mode":[],"q":[0.5,1],"qd":[0.25,2],"id":7})",
+      R"( { "op" : "guard" , "mode" : [ "1" ] , "q" : [ "1/2" , 1 ] , "qd" : [ 1.0 , -0 ] , "u" : [ 0 , -1e0 ] } )",
+      R"({"op":"guard","mode":["1","2"],"q":[2,1],"qd":[0,0],"u":[-1,1],"t":"1/3","id":"a"})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1,1],"u":[0,-9.81],"id":1.5,"extra":[1,"x",null]})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1,1],"id":null,"t":2})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1,1],"id":-3,"scalar":"double"})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1,1],"id":18446744073709551615})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1e-320,123456789012345678901234567890],"id":true})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1,1],"scalar":"rational","id":"\u00e9"})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1,1],"scalar":"mp50"})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1,1],"id":{"n":1}})",
+      R"({"op":"guard","mode":["1"],"q":[0,0],"qd":[0,0]})",
+      R"({"op":"guard","mode":["9"],"q":[0,1],"qd":[0,0]})",
+      R"({"op":"guard","mode":[1],"q":[0,1],"qd":[0,0]})",
+      R"({"op":"guard","mode":"1","q":[0,1],"qd":[0,0]})",
+      R"({"op":"guard","mode":[],"q":[0],"qd":[0,0]})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[0,"x"]})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[0,[0]]})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[0,0],"u":null})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[0,0],"t":true})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[0,0],"scalar":3})",
+      R"({"op":"guard","mode":[],"mode":["1"],"q":[0,1],"qd":[0,0]})",
+      R"({"op":"guard","mode":[],"q":[01,0],"qd":[0,0]})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[0,0]} x)",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[0,0])",
+      R"({"op":"guard"})",
+      R"({"op":"flow","mode":["1"],"q":[0,1],"qd":[1,0],"u":[0,-1]})",
+      R"({"op":"fly"})",
+      "[1,2]",
+      "{not json"};
+  for (int x = -2; x <= 2; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (const char* qd : {"[0,0]", "[1,-1]", "[-2,0.5]", "[0,1]"})
+        for (const char* mode : {"[]", R"(["1"])", R"(["2"])", R"(["3"])", R"(["4"])", R"(["1","4"])", R"(["2","3"])"})
+          lines.push_back(R"({"op":"guard","mode":)" + std::string(mode) + R"(,"q":[)" + std::to_string(x) + "," +
+                          std::to_string(y) + R"(],"qd":)" + qd + R"(,"u":[1,-1]})");
+  for (const char* mode : {"[]", R"(["floor"])", R"(["floor","slide"])"})
+    for (const char* qd : {"[0,0]", "[1,0]", "[-1,0]", "[0,-1]"})
+      for (const char* u : {"[0,-1]", "[1,-1]", "[0.5,-1]", "[-3,-4]", "[1,1]"})
+        lines.push_back(R"({"op":"guard","mode":)" + std::string(mode) + R"(,"q":[0,0],"qd":)" + qd + R"(,"u":)" + u + "}");
+  int answered = 0;
+  for (Oracle* o : {&chapter, &floor})
+    for (const auto& line : lines) {
+      std::string text = "before:";
+      o->answer_text(line, text);
+      const json a = o->answer_line(line);
+      EXPECT_EQ(text, "before:" + a.dump()) << line;
+      answered += a["ok"].get<bool>() && a.contains("admissible");
+    }
+  EXPECT_GT(answered, 100);  // many guard answers, not only errors
+}
+
 }  // namespace
 }  // namespace rbhd::testing
