@@ -4,7 +4,12 @@
 #include "rbhd/rbhd.hpp"
 #include "rbhd/solve/witness.hpp"
 
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
 #include <optional>
+#include <string_view>
 #include <tuple>
 
 namespace rbhd {
@@ -37,6 +42,151 @@ json slips(const ConstraintSet& K, const Slip& s) {
   json o = json::object();
   for (const auto& [i, sign] : s) o[K[i].name] = sign;
   return o;
+}
+
+// JSON text written directly, byte for byte as nlohmann::json::dump() writes the same values (the
+// guard's answer, the hot path of `rbhd query`): objects in std::map order of their keys, strings
+// escaped as dump escapes them, doubles as its dump_float writes them (Grisu2, "null" if not finite).
+
+/// Appends s as a JSON string.
+void put_string(std::string& o, const std::string& s) {
+  const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u >= 0x20 && u < 0x80 && c != '"' && c != '\\';
+  });
+  if (!plain) {
+    o += json(s).dump();  // escapes and UTF-8: nlohmann's own rules
+    return;
+  }
+  o += '"';
+  o += s;
+  o += '"';
+}
+template <class S> void put_number(std::string& o, const S& x) {
+  if constexpr (std::is_same_v<S, double>) {
+    if (!std::isfinite(x)) {
+      o += "null";
+      return;
+    }
+    std::array<char, 64> buf;  // the size of nlohmann's serializer buffer
+    const char* end = nlohmann::detail::to_chars(buf.data(), buf.data() + buf.size(), x);
+    o.append(buf.data(), static_cast<std::size_t>(end - buf.data()));
+  } else {
+    put_string(o, to_string(x));
+  }
+}
+template <class S> void put_numbers(std::string& o, const Vec<S>& v) {
+  o += '[';
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (i) o += ',';
+    put_number(o, v[i]);
+  }
+  o += ']';
+}
+void put_bool(std::string& o, bool b) { o += b ? "true" : "false"; }
+
+/// K's names as JSON text, for answers written directly: each name quoted and escaped, and the
+/// indices in the order of the names (a JSON object keyed by name is written in that order).
+struct NameText {
+  std::vector<std::string> quoted;
+  std::vector<std::size_t> sorted;
+  explicit NameText(const ConstraintSet& K) {
+    for (std::size_t i = 0; i < K.size(); ++i) {
+      quoted.push_back(json(K[i].name).dump());
+      sorted.push_back(i);
+    }
+    std::sort(sorted.begin(), sorted.end(), [&](std::size_t a, std::size_t b) { return K[a].name < K[b].name; });
+  }
+  /// names(K, I): an array in declaration order.
+  void names(std::string& o, Mode I) const {
+    o += '[';
+    bool first = true;
+    for (std::uint64_t b = I.bits(); b != 0; b &= b - 1) {
+      if (!first) o += ',';
+      first = false;
+      o += quoted[static_cast<std::size_t>(__builtin_ctzll(b))];
+    }
+    o += ']';
+  }
+  /// by_name(K, J, values): {name: value}, values[r] belonging to J's r-th row.
+  template <class S> void by_name(std::string& o, Mode J, const Vec<S>& values) const {
+    o += '{';
+    bool first = true;
+    for (std::size_t k : sorted) {
+      if (!J.contains(k)) continue;
+      if (!first) o += ',';
+      first = false;
+      o += quoted[k];
+      o += ':';
+      const int r = Mode(J.bits() & ((std::uint64_t{1} << k) - 1)).size();  // k's position in J
+      put_number(o, values[r]);
+    }
+    o += '}';
+  }
+  /// slips(K, s): {name: ±1}.
+  void slips(std::string& o, const Slip& s) const {
+    o += '{';
+    bool first = true;
+    for (std::size_t k : sorted) {
+      const auto it = s.find(k);
+      if (it == s.end()) continue;
+      if (!first) o += ',';
+      first = false;
+      o += quoted[k];
+      o += ':';
+      o += std::to_string(it->second);
+    }
+    o += '}';
+  }
+};
+
+/// The guard's answer object, {"admissible": …, "ok": true, …}, with `id` (JSON text) if given.
+template <class S> void put_guard(std::string& o, const NameText& K, const GuardResult<S>& g, const std::string* id) {
+  const bool iv = g.kind == Case::impulsive;
+  o += "{\"admissible\":[";
+  for (std::size_t i = 0; i < g.admissible.size(); ++i) {
+    const Candidate<S>& c = g.admissible[i];
+    if (i) o += ',';
+    o += "{\"force_unique\":";
+    put_bool(o, c.force_unique);
+    o += iv ? ",\"impulse\":" : ",\"lambda\":";
+    K.by_name(o, c.mode, c.force);
+    o += ",\"margin\":";
+    if (c.margin) put_number(o, *c.margin);
+    else o += "null";
+    o += ",\"mode\":";
+    K.names(o, c.mode);
+    o += ",\"motion_unique\":";
+    put_bool(o, c.motion_unique);
+    o += iv ? ",\"qd_plus\":" : ",\"qdd\":";
+    put_numbers(o, c.motion);
+    o += ",\"slip\":";
+    K.slips(o, c.slip);
+    o += '}';
+  }
+  o += iv ? "],\"case\":\"impulsive\"" : "],\"case\":\"non-impulsive\"";
+  if (id) {
+    o += ",\"id\":";
+    o += *id;
+  }
+  o += ",\"in_domain\":true,\"next\":[";
+  for (std::size_t i = 0; i < g.next.size(); ++i) {
+    if (i) o += ',';
+    K.names(o, g.next[i]);
+  }
+  o += "],\"ok\":true,\"outlet\":";
+  put_bool(o, g.outlet);
+  o += ",\"scope\":";
+  K.names(o, g.scope);
+  o += ",\"stays\":";
+  put_bool(o, g.stays);
+  o += ",\"touching\":";
+  K.names(o, g.touching);
+  o += ",\"trend_decided\":";
+  put_bool(o, g.decided);
+  o += ",\"trend_order\":";
+  o += std::to_string(g.trend_order);
+  o += '}';
 }
 
 std::string text_of(const json& j, const std::string& field) {
@@ -100,6 +250,195 @@ Slip slip_of(const ConstraintSet& K, const json& req) {
   return s;
 }
 
+/// The fields of a request that a guard in double reads, from a line of the simple form
+/// {"key": value, …} — each value a string without escapes (ASCII), a number, true, false, null, or
+/// an array of such — read without building a JSON tree (Oracle::answer_text). Anything else —
+/// escapes, objects in the request, arrays in arrays, a repeated field, a field of an unexpected
+/// type, a number out of range, text that is not JSON — makes read() false, and the line then takes
+/// the general way, json::parse and answer(), which answers (or reports) it as before. A line read
+/// here is valid JSON, and its values are those json::parse reads. Kept between lines to reuse its
+/// storage.
+class GuardFields {
+ public:
+  enum Field : unsigned { op, scalar, mode, q, qd, u, t, id, other };
+  /// A number of q, qd or u as the JSON line gives it: an integer, a float, or a string to parse.
+  struct Entry {
+    enum Kind { integer, unsigned_integer, floating, text } kind = integer;
+    std::int64_t i = 0;
+    std::uint64_t n = 0;
+    double x = 0;
+    std::string s;
+  };
+
+  /// Reads `line`; false unless it is one simple object (then the fields hold its values).
+  bool read(const std::string& line) {
+    p_ = line.data();
+    end_ = p_ + line.size();
+    seen_ = 0;
+    op_.clear();
+    scalar_.clear();
+    mode_.clear();
+    for (auto* v : {&q_, &qd_, &u_}) v->clear();
+    t_ = json();
+    id_ = json();
+    if (!next('{')) return false;
+    if (!next('}')) {
+      do {
+        std::string_view key;
+        if (!next('"') || !string(key) || !next(':')) return false;
+        const Field f = field_of(key);
+        if (f != other && has(f)) return false;  // repeated: json::parse keeps the last
+        seen_ |= 1u << f;
+        if (!value(f)) return false;
+      } while (next(','));
+      if (!next('}')) return false;
+    }
+    space();
+    return p_ == end_;
+  }
+  bool has(Field f) const { return (seen_ >> f) & 1u; }
+  const std::string& op_name() const { return op_; }
+  const std::string& scalar_name() const { return scalar_; }
+  const std::vector<std::string>& mode_names() const { return mode_; }
+  const std::vector<Entry>& entries(Field f) const { return f == q ? q_ : f == qd ? qd_ : u_; }
+  const json& t_value() const { return t_; }
+  const json& id_value() const { return id_; }
+
+ private:
+  static Field field_of(std::string_view k) {
+    return k == "op" ? op : k == "scalar" ? scalar : k == "mode" ? mode : k == "q" ? q : k == "qd" ? qd
+         : k == "u" ? u : k == "t" ? t : k == "id" ? id : other;
+  }
+  static bool is_list(Field f) { return f == mode || f == q || f == qd || f == u; }
+  static bool digit(char c) { return c >= '0' && c <= '9'; }
+  void space() {
+    while (p_ != end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\n' || *p_ == '\r')) ++p_;
+  }
+  /// Skips white space, then `c` if it is next.
+  bool next(char c) {
+    space();
+    if (p_ == end_ || *p_ != c) return false;
+    ++p_;
+    return true;
+  }
+  /// The rest of a string after its opening quote: printable ASCII without escapes.
+  bool string(std::string_view& s) {
+    const char* start = p_;
+    while (p_ != end_ && *p_ != '"') {
+      const auto c = static_cast<unsigned char>(*p_);
+      if (c < 0x20 || c >= 0x80 || c == '\\') return false;
+      ++p_;
+    }
+    if (p_ == end_) return false;
+    s = std::string_view(start, static_cast<std::size_t>(p_++ - start));
+    return true;
+  }
+  /// A JSON number, typed as json::parse types it: an integer if it has no fraction or exponent and
+  /// fits std::int64_t (negative) or std::uint64_t, otherwise the nearest double (both round to
+  /// nearest, as strtod does).
+  bool number(Entry& e) {
+    const char* start = p_;
+    if (p_ != end_ && *p_ == '-') ++p_;
+    if (p_ == end_ || !digit(*p_)) return false;
+    if (*p_ == '0') ++p_;
+    else while (p_ != end_ && digit(*p_)) ++p_;
+    bool integral = true;
+    if (p_ != end_ && *p_ == '.') {
+      integral = false;
+      if (++p_ == end_ || !digit(*p_)) return false;
+      while (p_ != end_ && digit(*p_)) ++p_;
+    }
+    if (p_ != end_ && (*p_ == 'e' || *p_ == 'E')) {
+      integral = false;
+      if (++p_ != end_ && (*p_ == '+' || *p_ == '-')) ++p_;
+      if (p_ == end_ || !digit(*p_)) return false;
+      while (p_ != end_ && digit(*p_)) ++p_;
+    }
+    if (integral && *start == '-' && std::from_chars(start, p_, e.i).ec == std::errc()) e.kind = Entry::integer;
+    else if (integral && *start != '-' && std::from_chars(start, p_, e.n).ec == std::errc()) e.kind = Entry::unsigned_integer;
+    else if (std::from_chars(start, p_, e.x).ec == std::errc()) e.kind = Entry::floating;
+    else return false;  // out of range
+    return true;
+  }
+  static json json_of(const Entry& e) {
+    return e.kind == Entry::integer ? json(e.i) : e.kind == Entry::unsigned_integer ? json(e.n) : json(e.x);
+  }
+  /// true, false or null.
+  bool literal(json& v) {
+    const auto word = [&](std::string_view w) {
+      if (static_cast<std::size_t>(end_ - p_) < w.size() || std::string_view(p_, w.size()) != w) return false;
+      p_ += w.size();
+      return true;
+    };
+    if (word("true")) v = true;
+    else if (word("false")) v = false;
+    else if (word("null")) v = nullptr;
+    else return false;
+    return true;
+  }
+  /// The value of field f.
+  bool value(Field f) {
+    if (next('[')) {
+      if (!is_list(f) && f != other) return false;  // an array where one value is read
+      if (next(']')) return true;
+      do {
+        if (!element(f)) return false;
+      } while (next(','));
+      return next(']');
+    }
+    if (is_list(f)) return false;  // not an array: the general way reports it
+    std::string_view s;
+    Entry e;
+    json v;
+    if (next('"')) {
+      if (!string(s)) return false;
+      if (f == op) op_ = s;
+      else if (f == scalar) scalar_ = s;
+      else if (f == t) t_ = std::string(s);
+      else if (f == id) id_ = std::string(s);
+      return true;
+    }
+    if (number(e)) {
+      if (f == t) t_ = json_of(e);
+      else if (f == id) id_ = json_of(e);
+      return f == t || f == id || f == other;
+    }
+    if (literal(v)) {
+      if (f == id) id_ = std::move(v);
+      return f == id || f == other;
+    }
+    return false;
+  }
+  /// One element of the array of field f.
+  bool element(Field f) {
+    space();
+    std::string_view s;
+    Entry e;
+    json v;
+    if (next('"')) {
+      if (!string(s)) return false;
+      if (f == mode) mode_.emplace_back(s);
+      else if (f != other) list(f).push_back(Entry{Entry::text, 0, 0, 0, std::string(s)});
+      return true;
+    }
+    if (number(e)) {
+      if (f == mode) return false;  // not a name: the general way reports it
+      if (f != other) list(f).push_back(std::move(e));
+      return true;
+    }
+    return f == other && literal(v);
+  }
+  std::vector<Entry>& list(Field f) { return f == q ? q_ : f == qd ? qd_ : u_; }
+
+  const char* p_ = nullptr;
+  const char* end_ = nullptr;
+  unsigned seen_ = 0;  // bit f: field f was read
+  std::string op_, scalar_;
+  std::vector<std::string> mode_;
+  std::vector<Entry> q_, qd_, u_;
+  json t_, id_;
+};
+
 template <class S> struct Models {
   std::optional<PolyhedralModel<S>> polyhedral;
   std::optional<ExpressionModel<S>> expressions;
@@ -109,7 +448,10 @@ template <class S> struct Models {
 }  // namespace
 
 struct Oracle::Impl {
+  explicit Impl(ModelSpec s) : spec(std::move(s)), names_text(spec.K) {}
   ModelSpec spec;
+  NameText names_text;
+  GuardFields fields;  // answer_text's reader, reused between lines
   std::optional<SearchedModes<double>> searched;  // 𝒥 of a nonlinear model, by witness search
   std::tuple<Models<double>, Models<mp50>, Models<mp100>, Models<rational>> models;
 
@@ -246,20 +588,9 @@ struct Oracle::Impl {
     } else if (op == "guard") {
       const Mode I = mode_of(K, req, "mode");
       return with_model<S>([&](const auto& model) {
-        const auto g = guard(model, I, x(), in());
-        const bool iv = g.kind == Case::impulsive;
-        json o{{"in_domain", true}, {"case", iv ? "impulsive" : "non-impulsive"}, {"scope", names(K, g.scope)},
-               {"touching", names(K, g.touching)}, {"admissible", json::array()}, {"stays", g.stays},
-               {"next", json::array()}, {"outlet", g.outlet}, {"trend_order", g.trend_order},
-               {"trend_decided", g.decided}};
-        for (const auto& c : g.admissible)
-          o["admissible"].push_back({{"mode", names(K, c.mode)}, {"slip", slips(K, c.slip)},
-                                     {iv ? "impulse" : "lambda", by_name(K, c.mode, c.force)},
-                                     {iv ? "qd_plus" : "qdd", numbers(c.motion)},
-                                     {"motion_unique", c.motion_unique}, {"force_unique", c.force_unique},
-                                     {"margin", c.margin ? number(*c.margin) : json()}});
-        for (Mode J : g.next) o["next"].push_back(names(K, J));
-        return o;
+        std::string text;  // one writer for both paths: answer_text writes the same object directly
+        put_guard(text, names_text, guard(model, I, x(), in()), nullptr);
+        return json::parse(text);
       });
     } else if (op == "simulate") {
       if constexpr (ScalarTraits<S>::is_exact) {
@@ -274,6 +605,47 @@ struct Oracle::Impl {
       throw Error("unknown_op", "unknown op '" + op + "' (modes, transitions, achievable, domain, flow, reset, guard, simulate, check)");
     }
     return r;
+  }
+
+  /// answer_text's fast path: a guard request in double, read by `fields` and answered as text.
+  /// False (and nothing written) unless `line` is such a request and its answer is not an error; the
+  /// general way then answers it, so errors keep their order of checks and their messages.
+  bool guard_text(const std::string& line, std::string& out) {
+    using F = GuardFields;
+    if (line.find("guard") == std::string::npos) return false;  // no need to read other ops twice
+    if (!fields.read(line) || !fields.has(F::op) || fields.op_name() != "guard" ||
+        (fields.has(F::scalar) && fields.scalar_name() != "double") || !fields.has(F::mode) || !fields.has(F::q) ||
+        !fields.has(F::qd))
+      return false;
+    const auto sized = [&](F::Field f, Eigen::Index size) { return static_cast<Eigen::Index>(fields.entries(f).size()) == size; };
+    if (!sized(F::q, spec.n()) || !sized(F::qd, spec.n()) || (fields.has(F::u) && !sized(F::u, spec.p()))) return false;
+    const auto vector = [&](F::Field f) {  // as vector_of<double> reads the JSON values
+      const auto& entries = fields.entries(f);
+      Vec<double> v(static_cast<Eigen::Index>(entries.size()));
+      for (std::size_t i = 0; i < entries.size(); ++i) {
+        const F::Entry& e = entries[i];
+        v[static_cast<Eigen::Index>(i)] = e.kind == F::Entry::integer            ? static_cast<double>(e.i)
+                                          : e.kind == F::Entry::unsigned_integer ? static_cast<double>(e.n)
+                                          : e.kind == F::Entry::floating         ? e.x
+                                                                                 : parse_scalar<double>(e.s);
+      }
+      return v;
+    };
+    try {
+      Mode I;
+      for (const auto& name : fields.mode_names()) I = I.with(spec.K.index(name));
+      const State<double> x{vector(F::q), vector(F::qd)};
+      Input<double> in;
+      if (fields.has(F::t)) in.t = parse_scalar<double>(text_of(fields.t_value(), "t"));
+      in.u = fields.has(F::u) ? vector(F::u) : Vec<double>::Zero(spec.p());
+      Models<double>& m = get<double>();
+      const GuardResult<double> g = m.polyhedral ? guard(*m.polyhedral, I, x, in) : guard(*m.expressions, I, x, in);
+      const std::string id = fields.id_value().is_null() ? std::string() : fields.id_value().dump();
+      put_guard(out, names_text, g, id.empty() ? nullptr : &id);
+      return true;
+    } catch (const std::exception&) {
+      return false;  // an error answer: the general way gives it
+    }
   }
 
   /// The execution (rbhd/hybrid/simulate.hpp) from (mode, q, qd) at t with the constant input u,
@@ -389,7 +761,7 @@ struct Oracle::Impl {
   }
 };
 
-Oracle::Oracle(ModelSpec spec) : impl_(std::make_unique<Impl>()) { impl_->spec = std::move(spec); }
+Oracle::Oracle(ModelSpec spec) : impl_(std::make_unique<Impl>(std::move(spec))) {}
 Oracle::~Oracle() = default;
 const ModelSpec& Oracle::spec() const { return impl_->spec; }
 
@@ -426,6 +798,10 @@ json Oracle::answer_line(const std::string& line) {
     return json{{"ok", false}, {"error", {{"code", "parse_error"}, {"message", std::string("malformed JSON: ") + e.what()}}}};
   }
   return answer(request);
+}
+
+void Oracle::answer_text(const std::string& line, std::string& out) {
+  if (!impl_->guard_text(line, out)) out += answer_line(line).dump();
 }
 
 }  // namespace rbhd
