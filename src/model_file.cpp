@@ -238,7 +238,7 @@ ModelSpec parse_model(const std::string& json_text, const std::string& source,
   json root;
   try {
     root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e400)
     throw Error("parse_error", source + ": malformed JSON: " + e.what());
   }
   ModelSpec spec;

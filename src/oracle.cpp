@@ -794,7 +794,7 @@ json Oracle::answer_line(const std::string& line) {
   json request;
   try {
     request = json::parse(line);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e400)
     return json{{"ok", false}, {"error", {{"code", "parse_error"}, {"message", std::string("malformed JSON: ") + e.what()}}}};
   }
   return answer(request);

@@ -56,10 +56,14 @@ RC_GTEST_PROP(Fuzz, QueryLinesAlwaysGetOneAnswer, ()) {
   static Oracle oracle(parse_model(read("floor_friction.json"), "floor_friction.json"));
   const std::string line = *mutated(*rc::gen::element<std::string>(
       R"({"op":"guard","scalar":"rational","mode":["floor"],"q":[0,0],"qd":[0,0],"u":["3","-4"],"id":1})",
+      R"({"op":"guard","mode":["floor","slide"],"q":[0,0],"qd":[0,-1e-3],"u":[0.25,-1],"t":2,"id":"a"})",
       R"({"op":"flow","mode":["floor"],"q":[0,0],"qd":[1,0],"u":[1,-1]})",
       R"({"op":"reset","from":[],"to":["floor","slide"],"q":[0,0],"qd":["1/3","-2"],"scalar":"mp50"})",
       R"({"op":"achievable","u":[0,-1]})"));
   const auto a = oracle.answer_line(line);  // must not throw
+  std::string text;
+  oracle.answer_text(line, text);  // the query path: byte for byte the same answer
+  RC_ASSERT(text == a.dump());
   RC_ASSERT(a.is_object());
   RC_ASSERT(a["ok"].is_boolean());
   if (!a["ok"].get<bool>()) RC_CLASSIFY(true, a["error"]["code"].get<std::string>());

@@ -86,6 +86,7 @@ TEST(ModelFile, BadInputGivesCodedErrorsAndTheStreamGoesOn) {
   };
   const std::string base = R"("coordinates":["x"],"mass_matrix":[["1"]],"constraints":[{"name":"a","gap":"x"}])";
   EXPECT_EQ(code("{" + base + ",").rfind("parse_error: m.json: malformed JSON", 0), 0u);
+  EXPECT_EQ(code("{" + base + R"(,"name":1e400})").rfind("parse_error: m.json: malformed JSON", 0), 0u);  // out of range
   EXPECT_EQ(code("{" + base + R"(,"colour":1})"), "model_invalid: m.json: colour: unknown field");
   EXPECT_EQ(code(R"({"coordinates":["x"],"mass_matrix":[["1"]],"constraints":[{"name":"a","gap":"x +"}]})"),
             "parse_error: m.json: constraints[0].gap: expected a number, a name or '(' at position 4 in 'x +'");
@@ -102,6 +103,7 @@ TEST(ModelFile, BadInputGivesCodedErrorsAndTheStreamGoesOn) {
   Oracle o(load_model(model_path("chapter.json")));
   const std::vector<std::pair<std::string, std::string>> lines = {
       {"{not json", "parse_error"},
+      {R"({"op":"flow","mode":["1"],"q":[1e400,0],"qd":[0,0]})", "parse_error"},
       {R"({"op":"fly"})", "unknown_op"},
       {R"({"op":"flow","mode":["9"],"q":[0,0],"qd":[0,0]})", "unknown_constraint"},
       {R"({"op":"flow","mode":["1"],"q":[0],"qd":[0,0]})", "dimension_mismatch"},
@@ -458,6 +460,7 @@ TEST(Oracle, AnswerTextIsTheAnswerLineDumped) {
       R"({"op":"flow","mode":["1"],"q":[0,1],"qd":[1,0],"u":[0,-1]})",
       R"({"op":"fly"})",
       "[1,2]",
+      R"({"op":"guard","mode":[],"q":[1e400,0],"qd":[0,0]})",  // out of range for json::parse too
       "{not json"};
   for (int x = -2; x <= 2; ++x)
     for (int y = -1; y <= 1; ++y)
