@@ -286,6 +286,7 @@ class GuardFields {
       do {
         std::string_view key;
         if (!next('"') || !string(key) || !next(':')) return false;
+        if (key == "max_trend_order") return false;  // read by the general way
         const Field f = field_of(key);
         if (f != other && has(f)) return false;  // repeated: json::parse keeps the last
         seen_ |= 1u << f;
@@ -439,6 +440,15 @@ class GuardFields {
   json t_, id_;
 };
 
+/// A guard request's optional "max_trend_order": an integer from 0 to 64 (default 6, rbhd/hybrid/trend.hpp).
+int max_trend_order_of(const json& req) {
+  if (!req.contains("max_trend_order")) return default_trend_order;
+  const json& v = req["max_trend_order"];
+  RBHD_THROW_UNLESS(v.is_number_integer() && v.get<long long>() >= 0 && v.get<long long>() <= 64, "usage",
+                    "max_trend_order must be an integer from 0 to 64, not " << v.dump());
+  return v.get<int>();
+}
+
 template <class S> struct Models {
   std::optional<PolyhedralModel<S>> polyhedral;
   std::optional<ExpressionModel<S>> expressions;
@@ -589,7 +599,7 @@ struct Oracle::Impl {
       const Mode I = mode_of(K, req, "mode");
       return with_model<S>([&](const auto& model) {
         std::string text;  // one writer for both paths: answer_text writes the same object directly
-        put_guard(text, names_text, guard(model, I, x(), in()), nullptr);
+        put_guard(text, names_text, guard(model, I, x(), in(), max_trend_order_of(req)), nullptr);
         return json::parse(text);
       });
     } else if (op == "simulate") {

@@ -461,6 +461,8 @@ TEST(Oracle, AnswerTextIsTheAnswerLineDumped) {
       R"({"op":"fly"})",
       "[1,2]",
       R"({"op":"guard","mode":[],"q":[1e400,0],"qd":[0,0]})",  // out of range for json::parse too
+      R"({"op":"guard","mode":["1"],"q":[-1,1],"qd":[-5,0],"max_trend_order":0})",
+      R"({"op":"guard","mode":["1"],"q":[-1,1],"qd":[-5,0],"max_trend_order":"x"})",
       "{not json"};
   for (int x = -2; x <= 2; ++x)
     for (int y = -1; y <= 1; ++y)

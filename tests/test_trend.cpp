@@ -188,6 +188,25 @@ TYPED_TEST(Trend, BeadLeavesTheCircleAtTheCriticalSpeedByItsSecondOrderTrend) {
   EXPECT_EQ(fast.trend_order, 0);
 }
 
+// The stated order through the oracle: read only to order 1 the bead's answer is provisional.
+TEST(TrendOracle, TheStatedOrderIsARequestField) {
+  Oracle o(load_model(std::string(RBHD_MODELS) + "/bead.json"));
+  const std::string at = R"({"op":"guard","mode":["circle"],"q":[0,1],"qd":[1,0],"scalar":"rational")";
+  const json full = o.answer_line(at + "}");
+  ASSERT_TRUE(full["ok"].get<bool>()) << full.dump();
+  EXPECT_EQ(full["next"], json::array({json::array()}));
+  EXPECT_EQ(full["trend_order"], 2);
+  EXPECT_TRUE(full["trend_decided"].get<bool>());
+  const json short_read = o.answer_line(at + R"(,"max_trend_order":1})");
+  EXPECT_TRUE(short_read["stays"].get<bool>()) << short_read.dump();
+  EXPECT_EQ(short_read["trend_order"], 1);
+  EXPECT_FALSE(short_read["trend_decided"].get<bool>());
+  for (const char* bad : {R"(-1)", R"(65)", R"("2")", R"(1.5)"}) {
+    const json e = o.answer_line(at + R"(,"max_trend_order":)" + bad + "}");
+    EXPECT_EQ(e["error"]["code"], "usage") << e.dump();
+  }
+}
+
 Oracle floor_oracle(const std::string& forces, const std::string& extra_constraint = "") {
   return Oracle(parse_model(R"({"coordinates":["x","y"],"parameters":{"mu":"1/2"},"inputs":["ux","uy"],
     "mass_matrix":[["1","0"],["0","1"]],"forces":)" + forces + R"(,
