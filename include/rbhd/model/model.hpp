@@ -39,6 +39,8 @@ template <class S> struct Input {
 ///  - `sliding_friction()`;
 ///  - `constant_along_flow`: true when M, A, f and Ȧ qd do not change along any flow (polyhedral
 ///    models with constant input), so trending orders are decided exactly at order 0 (MATH.md §5).
+/// Optionally, `along(t₀, u, q, qd)` → ModelJet: the model along a curve given by its Taylor
+/// coefficients, from which the guard reads trends beyond order 0 (LagrangianModel provides it).
 template <class Mdl>
 concept Model = Scalar<typename Mdl::Scalar> &&
     requires(const Mdl& m, const Vec<typename Mdl::Scalar>& v, const typename Mdl::Scalar& t,
