@@ -5,6 +5,7 @@
 #include <rapidcheck/gtest.h>
 
 #include "rbhd/io/oracle.hpp"
+#include "model_files.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -13,7 +14,7 @@ namespace rbhd::testing {
 namespace {
 
 std::string read(const std::string& name) {
-  std::ifstream in(std::string(RBHD_MODELS) + "/" + name);
+  std::ifstream in(model_path(name));
   std::stringstream s;
   s << in.rdbuf();
   return s.str();

@@ -1,6 +1,7 @@
 // Model files, expression models and the oracle (INTERFACE.md): chapter.json answers exactly as the
 // C++ polyhedral model; AD against central differences; Coriolis against hand-derived formulas; bad
 // input gives coded errors and never stops a query stream.
+#include "model_files.hpp"
 #include "testing.hpp"
 
 #include "rbhd/io/expression_model.hpp"
@@ -9,16 +10,10 @@
 
 #include <sstream>
 
-#ifndef RBHD_MODELS
-#error "RBHD_MODELS must name examples/models"
-#endif
-
 namespace rbhd::testing {
 namespace {
 
 using json = nlohmann::json;
-
-std::string model_path(const std::string& name) { return std::string(RBHD_MODELS) + "/" + name; }
 
 json ask(Oracle& o, const std::string& line) { return o.answer_line(line); }
 

@@ -1,5 +1,6 @@
 // Executions of the example model files against closed forms (proofs/simulate_bodies.md), and the
 // convergence of the integration with its tolerance.
+#include "model_files.hpp"
 #include "simulating.hpp"
 
 #include "rbhd/io/expression_model.hpp"
@@ -23,20 +24,20 @@ template <class S> Vec<S> vs(std::initializer_list<S> xs) {
 template <class S>
 Simulation<S> run(const std::string& file, std::vector<std::string> mode, const State<S>& x0, InputFunction<S> u,
                   const S& until, SimulationOptions<S> o = {}) {
-  const ModelSpec spec = load_model(std::string(RBHD_MODELS) + "/" + file);
+  const ModelSpec spec = load_model(model_path(file));
   const Mode I = spec.K.mode(mode);
   if (spec.polyhedral()) return simulate(polyhedral_model<S>(spec), I, x0, u, until, o);
   return simulate(ExpressionModel<S>(spec), I, x0, u, until, o);
 }
 
 template <class S> std::vector<std::string> sequence(const std::string& file, const Simulation<S>& r) {
-  const ModelSpec spec = load_model(std::string(RBHD_MODELS) + "/" + file);
+  const ModelSpec spec = load_model(model_path(file));
   std::vector<std::string> s;
   for (const auto& e : r.events) s.push_back(spec.K.label(e.from) + ">" + spec.K.label(e.to));
   return s;
 }
 
-std::string spec_label(Mode I) { return load_model(std::string(RBHD_MODELS) + "/rocking_block.json").K.label(I); }
+std::string spec_label(Mode I) { return load_model(model_path("rocking_block.json")).K.label(I); }
 
 template <class S> class SimulateBodies : public ::testing::Test {};
 using Floating = ::testing::Types<double, mp50>;

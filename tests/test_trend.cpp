@@ -1,15 +1,12 @@
 // Trending orders from Taylor jets (MATH.md §5; proofs/trending_orders.md): jet arithmetic against
 // known series, the model's jets against its snapshot and against central differences, and guards
 // whose answer only a higher-order trend decides — exact in rational, the same in double and mp50.
+#include "model_files.hpp"
 #include "testing.hpp"
 
 #include "rbhd/io/expression_model.hpp"
 #include "rbhd/io/oracle.hpp"
 #include "rbhd/model/jet.hpp"
-
-#ifndef RBHD_MODELS
-#error "RBHD_MODELS must name examples/models"
-#endif
 
 namespace rbhd::testing {
 namespace {
@@ -58,7 +55,7 @@ TEST(Jet, ElementaryFunctionsMatchTheirSeries) {
 // matches the central second difference of the curve in mp100.
 TEST(Jet, ModelAlongACurveMatchesTheSnapshotAndCentralDifferences) {
   using S = mp100;
-  const ExpressionModel<S> m(load_model(std::string(RBHD_MODELS) + "/two_link_arm.json"));
+  const ExpressionModel<S> m(load_model(model_path("two_link_arm.json")));
   const Vec<S> q0 = vec<S>({"0.7", "-0.4"}), q1 = vec<S>({"1.3", "0.9"}), q2 = vec<S>({"-0.25", "0.5"});
   const Vec<S> u = vec<S>({"0.3", "-0.2"});
   const S t0 = v<S>("0.125");
@@ -77,7 +74,9 @@ TEST(Jet, ModelAlongACurveMatchesTheSnapshotAndCentralDifferences) {
     using T = std::decay_t<decltype(plus)>;
     return T((plus - S(2) * zero + minus) / (S(2) * h * h));
   };
-  const auto close = [](const Mat<S>& a, const Mat<S>& b) { return max_abs<S>(Mat<S>(a - b)) < v<S>("1e-35"); };
+  // A central second difference errs by O(h²) + O(ε/h²): about 1e-60 + 1e-40 here.
+  const S bound = S(1000) * (h * h + std::numeric_limits<S>::epsilon() / (h * h));
+  const auto close = [&](const Mat<S>& a, const Mat<S>& b) { return max_abs<S>(Mat<S>(a - b)) < bound; };
   EXPECT_TRUE(close(J.M[2], second(sp.M, s0.M, sm.M)));
   EXPECT_TRUE(close(J.A[2], second(sp.A, s0.A, sm.A)));
   EXPECT_TRUE(close(J.f[2], second(sp.f, s0.f, sm.f)));
@@ -88,7 +87,7 @@ TEST(Jet, ModelAlongACurveMatchesTheSnapshotAndCentralDifferences) {
 // the jet's own Taylor polynomial, by central differences in mp100.
 TEST(Jet, FlowJetMatchesTheFlowAlongItsTaylorPolynomial) {
   using S = mp100;
-  const ExpressionModel<S> m(load_model(std::string(RBHD_MODELS) + "/two_link_arm.json"));
+  const ExpressionModel<S> m(load_model(model_path("two_link_arm.json")));
   const ConstraintSet& K = m.constraints();
   const Mode wall = K.mode({"wall"});
   const Slip up{{1, 1}};
@@ -112,7 +111,8 @@ TEST(Jet, FlowJetMatchesTheFlowAlongItsTaylorPolynomial) {
   const auto [l0, w0] = on_jet(S(0));
   const auto [lp, wp] = on_jet(h);
   const auto [lm, wm] = on_jet(S(-h));
-  const S tol = v<S>("1e-30");
+  // Central differences err by O(h²) + O(ε/h²), the second by O(ε/h²) too: about 1e-40 + 1e-60 here.
+  const S tol = S(1000) * (h * h + std::numeric_limits<S>::epsilon() / (h * h));
   EXPECT_LT(abs_value(S(l0 - jet.force[0][0])), tol);
   EXPECT_LT(abs_value(S((lp - lm) / (2 * h) - jet.force[1][0])), tol);
   EXPECT_LT(abs_value(S((lp - 2 * l0 + lm) / (2 * h * h) - jet.force[2][0])), tol);
@@ -190,7 +190,7 @@ TYPED_TEST(Trend, BeadLeavesTheCircleAtTheCriticalSpeedByItsSecondOrderTrend) {
 
 // The stated order through the oracle: read only to order 1 the bead's answer is provisional.
 TEST(TrendOracle, TheStatedOrderIsARequestField) {
-  Oracle o(load_model(std::string(RBHD_MODELS) + "/bead.json"));
+  Oracle o(load_model(model_path("bead.json")));
   const std::string at = R"({"op":"guard","mode":["circle"],"q":[0,1],"qd":[1,0],"scalar":"rational")";
   const json full = o.answer_line(at + "}");
   ASSERT_TRUE(full["ok"].get<bool>()) << full.dump();

@@ -89,18 +89,14 @@ void add_separation_rows(LinearSystem<S>& lp, const Snapshot<S>& x, Mode scope, 
 }
 
 template <class S> Vec<S> admissibility(const Snapshot<S>& x, const std::vector<std::size_t>& rows, const Vec<S>& force) {
-  const ConstraintSet& K = x.constraints();
   Vec<S> U(force.size());
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const auto ri = static_cast<Eigen::Index>(r);
-    if (K.is_normal(rows[r])) {
-      U[ri] = force[ri];
-      continue;
-    }
-    Eigen::Index a = 0;
-    while (rows[static_cast<std::size_t>(a)] != K.alpha(rows[r])) ++a;
-    U[ri] = x.mu[static_cast<Eigen::Index>(rows[r])] * force[a] - abs_value(S(force[ri]));
-  }
+  std::vector<bool> seen(rows.size(), false);
+  // U_r is the smallest of r's faces: x_r for a normal, μ x_a − |x_r| = min(μ x_a ∓ x_r) for a tangential.
+  for_each_face(x, rows, [&](Eigen::Index a, const S& ca, Eigen::Index r, const S& cr) {
+    const S face = cr == S(0) ? S(force[a]) : S(ca * force[a] + cr * force[r]);
+    if (!seen[static_cast<std::size_t>(r)] || face < U[r]) U[r] = face;
+    seen[static_cast<std::size_t>(r)] = true;
+  });
   return U;
 }
 

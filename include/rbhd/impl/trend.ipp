@@ -10,7 +10,7 @@ template <class S> FlowJet<S> flow_jet(const Snapshot<S>& x, const ContactSystem
   RBHD_DEMAND(x.along && sys.force.unique() && order >= 0);
   const auto k = static_cast<Eigen::Index>(x.constraints().size());
   std::vector<Vec<S>> q{x.q, x.qd}, v{x.qd};  // the curve's coefficients: q to order p + 1, qd to order p
-  std::vector<Vec<S>> a, lambda;              // q̈ and λ_J to order p − 1
+  std::vector<Vec<S>> a;                      // q̈ to order p − 1 (λ_J's coefficients are jet.force)
   std::vector<S> motion_scale;
   FlowJet<S> jet;
   ModelJet<S> along;
@@ -24,9 +24,9 @@ template <class S> FlowJet<S> flow_jet(const Snapshot<S>& x, const ContactSystem
       Vec<S> rhs = along.f[P], rhs_terms = detail::abs_values(along.f[P]);
       for (std::size_t j = 1; j <= P; ++j) {
         const Mat<S> Bj = detail::force_directions(x, sys, along.A[j]);
-        rhs -= along.M[j] * a[P - j] - Bj * lambda[P - j];
+        rhs -= along.M[j] * a[P - j] - Bj * jet.force[P - j];
         rhs_terms += detail::abs_values(along.M[j]) * detail::abs_values(a[P - j]) +
-                     detail::abs_values(Bj) * detail::abs_values(lambda[P - j]);
+                     detail::abs_values(Bj) * detail::abs_values(jet.force[P - j]);
       }
       Vec<S> target = Vec<S>::Zero(sys.AJ.rows()), target_terms = target;
       for (std::size_t j = 1; j <= P + 1; ++j) {
@@ -39,7 +39,6 @@ template <class S> FlowJet<S> flow_jet(const Snapshot<S>& x, const ContactSystem
       detail::solve_forces(s, sys.AJ, Vec<S>(absMinv * rhs_terms), target_terms);
       RBHD_DEMAND(s.force.unique());  // the matrix of order 0, which had a unique solution
     }
-    lambda.push_back(s.force.particular);
     a.push_back(s.motion(s.force.particular));
     jet.force.push_back(s.force.particular);
     jet.force_scale.push_back(s.force_scale);
