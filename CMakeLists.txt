@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-option(RBHD_WERROR "Treat warnings in project code as errors (CI)" ON)
+option(RBHD_WERROR "Treat warnings in project code as errors (CI turns it on; off for users: docs/platform.md §6)" OFF)
 option(RBHD_CHECKED "Keep RBHD_ASSERT invariants on in optimised builds (the tests use this)" ON)
 option(RBHD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RBHD_TESTS "Build the tests" ON)
@@ -54,7 +54,7 @@ if(RBHD_CHECKED)
   target_compile_definitions(rbhd PUBLIC RBHD_CHECKED)
 endif()
 
-# Model files, the JSON-lines oracle and the command line `rbhd` (INTERFACE.md).
+# Model files, the JSON-lines oracle and the command line `rbhd` (docs/model-format.md, docs/protocol.md).
 add_library(rbhd_io src/model_file.cpp src/oracle.cpp src/plot.cpp src/svg.cpp src/simulate_expression.cpp)
 add_library(rbhd::rbhd_io ALIAS rbhd_io)
 target_link_libraries(rbhd_io PUBLIC rbhd nlohmann_json::nlohmann_json)

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <climits>
 #include <optional>
+#include <string>
+#include <string_view>
 
 namespace rbhd {
 
@@ -309,8 +311,19 @@ Expression Expression::parse(const std::string& text, const std::vector<std::str
 bool Expression::affine_in(const std::vector<bool>& in) const { return degree(*data_->root, in) != Degree::other; }
 
 void Expression::fail_not_exact(const char* what) const {
-  const std::string op = std::string(what) == "^" ? "'^' with a non-integer exponent" : "'" + std::string(what) + "'";
-  throw Error("not_exact", data_->where + ": " + op + " needs a floating scalar (--scalar double, mp50 or mp100)");
+  // Built by appending, not as "'" + std::string(what) + "'": GCC 12 raises a false -Wrestrict on
+  // "literal" + std::string&& at -O3 (GCC bug 105329; docs/platform.md §6).
+  std::string message = data_->where;
+  message += ": ";
+  if (std::string_view(what) == "^") {
+    message += "'^' with a non-integer exponent";
+  } else {
+    message += '\'';
+    message += what;
+    message += '\'';
+  }
+  message += " needs a floating scalar (--scalar double, mp50 or mp100)";
+  throw Error("not_exact", message);
 }
 
 void Expression::fail_division_by_zero() const { throw Error("not_a_number", data_->where + ": division by zero"); }
