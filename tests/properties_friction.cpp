@@ -13,7 +13,7 @@ namespace {
 
 using Q = rational;
 
-/// B_J written out independently of the library: A_Jᵀ − Σ_i μ_i s_i A_iᵀ e_{α(i)}ᵀ (MATH.md §4).
+/// B_J written out independently of the library: A_Jᵀ − Σ_i μ_i s_i A_iᵀ e_{α(i)}ᵀ (docs/conventions.md §4).
 Mat<Q> B_of(const Snapshot<Q>& x, Mode J, const Slip& slip) {
   const auto rows = J.indices();
   Mat<Q> B(x.n(), static_cast<Eigen::Index>(rows.size()));

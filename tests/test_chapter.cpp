@@ -93,7 +93,7 @@ TYPED_TEST(Chapter, Eq14to18_Domains) {
   EXPECT_TRUE(same<S>(r.violations[0].value, v<S>("-2")));
 }
 
-// (19) every flow at several rational m, u, with the multipliers λ_J (MATH.md §2's sign convention).
+// (19) every flow at several rational m, u, with the multipliers λ_J (docs/conventions.md §2's sign convention).
 TYPED_TEST(Chapter, Eq19_Flows) {
   using S = TypeParam;
   for (const char* mass : {"1", "3/2", "7"}) {
@@ -237,7 +237,7 @@ TYPED_TEST(Chapter, Eq40to43_Liftoff) {
 }
 
 // (44) the outlet G_1 = {a_2 ≺ 0 ∨ a_4 ≺ 0 ∨ U_1(λ_1) ≺ 0}, and the degenerate state where
-// "1 is not admissible" and "in the outlet" differ (MATH.md §5).
+// "1 is not admissible" and "in the outlet" differ (docs/conventions.md §5).
 TYPED_TEST(Chapter, Eq44_Outlet) {
   using S = TypeParam;
   EXPECT_TRUE(this->G("1", state<S>({"1/2", "1"}, {"1", "0"}), {"0", "-1"}).outlet);

@@ -1,4 +1,4 @@
-// Bad input: each a clear rbhd::Error with its INTERFACE.md §4 code, naming what and where.
+// Bad input: each a clear rbhd::Error with its docs/protocol.md §5 code, naming what and where.
 #include "testing.hpp"
 
 namespace rbhd::testing {

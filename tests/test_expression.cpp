@@ -1,4 +1,4 @@
-// Model-file expressions (INTERFACE.md §1) and the dual numbers that differentiate them.
+// Model-file expressions (docs/model-format.md §3) and the dual numbers that differentiate them.
 #include "rbhd/model/dual.hpp"
 #include "rbhd/model/expression.hpp"
 

@@ -204,7 +204,7 @@ TYPED_TEST(Friction, PainleveImpact) {
   EXPECT_TRUE(same<S>(energy(forced.qd), v<S>("289/288")));
 }
 
-// In 3-D two tangential rows per contact form a friction pyramid (MATH.md §2): a point on the floor
+// In 3-D two tangential rows per contact form a friction pyramid (docs/conventions.md §2): a point on the floor
 // z = 0 sticks iff |u_x| ≤ μ(−u_z) and |u_y| ≤ μ(−u_z); otherwise each violated row slides.
 TYPED_TEST(Friction, PyramidIn3D) {
   using S = TypeParam;

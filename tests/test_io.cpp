@@ -1,4 +1,4 @@
-// Model files, expression models and the oracle (INTERFACE.md): chapter.json answers exactly as the
+// Model files, expression models and the oracle (docs/model-format.md, docs/protocol.md): chapter.json answers exactly as the
 // C++ polyhedral model; AD against central differences; Coriolis against hand-derived formulas; bad
 // input gives coded errors and never stops a query stream.
 #include "model_files.hpp"
@@ -275,7 +275,7 @@ TEST(ExpressionModel, ModesOfNonlinearGapsByWitnessSearch) {
   EXPECT_EQ(bar.answer_line(R"({"op":"transitions"})")["count"], 12);  // all 4·3 pairs: 4 modes, union always a mode
 }
 
-// A box resting flat on two frictional corners (MATH.md §2): 4 rows, 3 degrees of freedom. The
+// A box resting flat on two frictional corners (docs/conventions.md §2): 4 rows, 3 degrees of freedom. The
 // motion is unique (q̈ = 0), the forces are a set, and the flat rest is the one admissible mode.
 TEST(ExpressionModel, BoxRestingFlatOnTwoFrictionalCorners) {
   Oracle o(parse_model(R"json({"coordinates":["x","y","theta"],"parameters":{"m":"2","l":"1/2","g":"10","mu":"1/2"},
@@ -327,7 +327,7 @@ TEST(LagrangianModel, CppAndFileModelsGiveIdenticalAnswers) {
   EXPECT_EQ(rows_of_both_equal(cpp, file, sliding.q), true);
 }
 
-// The simulate op (INTERFACE.md §4): events, final state, status and stats; bad requests are coded
+// The simulate op (docs/protocol.md §4.10): events, final state, status and stats; bad requests are coded
 // errors and the stream goes on.
 TEST(Oracle, SimulateAnswersTheExecution) {
   Oracle o(load_model(model_path("chapter.json")));

@@ -1,4 +1,4 @@
-// Trending orders from Taylor jets (MATH.md §5; proofs/trending_orders.md): jet arithmetic against
+// Trending orders from Taylor jets (docs/conventions.md §5; proofs/trending_orders.md): jet arithmetic against
 // known series, the model's jets against its snapshot and against central differences, and guards
 // whose answer only a higher-order trend decides — exact in rational, the same in double and mp50.
 #include "model_files.hpp"

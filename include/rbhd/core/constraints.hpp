@@ -1,4 +1,4 @@
-// rbhd — the constraint set K = K_n ∪ K_t, the map α, and modes I ⊆ K (chapter §1; MATH.md §1).
+// rbhd — the constraint set K = K_n ∪ K_t, the map α, and modes I ⊆ K (chapter §1; docs/conventions.md §1).
 #pragma once
 
 #include <algorithm>

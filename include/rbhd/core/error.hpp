@@ -1,7 +1,7 @@
 // rbhd — error tiers (after Drake's DRAKE_DEMAND / DRAKE_ASSERT / DRAKE_THROW_UNLESS).
 //
 //  RBHD_THROW_UNLESS(cond, code, message)  user input: always on, throws rbhd::Error with an
-//                                          INTERFACE.md §4 error code and the offending values.
+//                                          docs/protocol.md §5 error code and the offending values.
 //  RBHD_DEMAND(cond)                       internal invariant: always on, cheap.
 //  RBHD_ASSERT(cond)                       internal invariant that may be expensive: on in debug and
 //                                          in the checked build (RBHD_CHECKED), which the tests use.
@@ -16,7 +16,7 @@
 
 namespace rbhd {
 
-/// An error with a machine-readable code (INTERFACE.md §4: `dimension_mismatch`, `not_a_number`,
+/// An error with a machine-readable code (docs/protocol.md §5: `dimension_mismatch`, `not_a_number`,
 /// `state_not_in_domain`, `not_a_mode`, `singular_constraints`, `slip_required`, `model_invalid`, …).
 class Error : public std::runtime_error {
  public:

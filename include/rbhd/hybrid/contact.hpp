@@ -1,4 +1,4 @@
-// rbhd — the contact equations of a mode J with slip signs s (MATH.md §2, §4), shared by the flow
+// rbhd — the contact equations of a mode J with slip signs s (docs/conventions.md §2, §4), shared by the flow
 // (4), the reset (9), the guard (5) and Γ̃:
 //
 //   M (motion − base) = B_J x,   A_J motion = target,
@@ -79,7 +79,7 @@ template <class S, int R, int C> Eigen::Matrix<S, R, C> abs_values(const Eigen::
     for (Eigen::Index j = 0; j < m.cols(); ++j) a(i, j) = abs_value(S(m(i, j)));
   return a;
 }
-/// B_J of MATH.md §4 for the rows and slip of `s`, from a constraint matrix A (|K| × n): A_Jᵀ, less
+/// B_J of docs/conventions.md §4 for the rows and slip of `s`, from a constraint matrix A (|K| × n): A_Jᵀ, less
 /// μ_i s_i A_iᵀ in the column of α(i) for each sliding row i.
 template <class S> Mat<S> force_directions(const Snapshot<S>& x, const ContactSystem<S>& s, const Mat<S>& A);
 /// Solves A_J (base + W x) = target for the force set of `s` (whose W, base and target are set) and
@@ -89,7 +89,7 @@ template <class S> Mat<S> force_directions(const Snapshot<S>& x, const ContactSy
 template <class S> void solve_forces(ContactSystem<S>& s, const Mat<S>& AJ, const Vec<S>& base_terms, const Vec<S>& target_terms);
 }  // namespace detail
 
-/// Calls face(a, c_a, r, c_r) for each face c_a x_a + c_r x_r ≥ 0 of U_J(x) ≥ 0 (MATH.md §2), with
+/// Calls face(a, c_a, r, c_r) for each face c_a x_a + c_r x_r ≥ 0 of U_J(x) ≥ 0 (docs/conventions.md §2), with
 /// a, r positions in `rows`: x_r ≥ 0 for a normal (a = r, c_a = 1, c_r = 0); μ_i x_a ± x_r ≥ 0 for
 /// a tangential r whose normal is at a (the planar cone as two linear rows). The face's terms have
 /// size (c_a + |c_r|) times the force's.
@@ -108,7 +108,7 @@ template <class S, class Face> void for_each_face(const Snapshot<S>& x, const st
   }
 }
 
-/// Calls row(k, σ) for each separating row of a candidate (J, s) with scope `scope` (MATH.md §5):
+/// Calls row(k, σ) for each separating row of a candidate (J, s) with scope `scope` (docs/conventions.md §5):
 /// the normals k ∈ scope∖J (σ = 1) and, with Coulomb sliding, the tangentials k ∈ scope∖J whose
 /// normal is in J (σ = s_k). The candidate needs σ (A_k m + d_k) > 0 (or ≻ 0) for each.
 template <class S, class Row>
@@ -123,13 +123,13 @@ void for_each_separating_row(const Snapshot<S>& x, Mode scope, Mode J, const Sli
   }
 }
 
-/// Adds U_J(x) ≥ 0 for a force or impulse x = F(y), whose terms have size `force_scale` (MATH.md §2: x_k ≥ 0 for a normal k,
+/// Adds U_J(x) ≥ 0 for a force or impulse x = F(y), whose terms have size `force_scale` (docs/conventions.md §2: x_k ≥ 0 for a normal k,
 /// μ_i x_{α(i)} ± x_i ≥ 0 for a tangential i, the planar cone written as two linear rows).
 template <class S>
 void add_admissibility_rows(LinearSystem<S>& lp, const Snapshot<S>& x, const std::vector<std::size_t>& rows,
                             const Affine<S>& F, const S& force_scale);
 
-/// Adds the strict separation rows of a candidate (J, s) with scope `scope` (MATH.md §5):
+/// Adds the strict separation rows of a candidate (J, s) with scope `scope` (docs/conventions.md §5):
 /// A_k m + d_k > 0 for normals k ∈ scope∖J, and s_i (A_i m + d_i) > 0 for sliding tangentials
 /// i ∈ scope∖J whose normal is in J, where m = Mo(y) is the motion and d = Ȧ qd (FA) or 0 (IV).
 /// With strict = false the rows are ≥ 0 (the closure, to see whether a rejection hinged on a zero).
@@ -137,7 +137,7 @@ template <class S>
 void add_separation_rows(LinearSystem<S>& lp, const Snapshot<S>& x, Mode scope, Mode J, const Slip& slip,
                          const Affine<S>& Mo, const Vec<S>& d, const S& motion_scale, bool strict = true);
 
-/// U(x) for the rows of J: x_k for normals, μ_i x_{α(i)} − |x_i| for tangentials (MATH.md §2).
+/// U(x) for the rows of J: x_k for normals, μ_i x_{α(i)} − |x_i| for tangentials (docs/conventions.md §2).
 template <class S> Vec<S> admissibility(const Snapshot<S>& x, const std::vector<std::size_t>& rows, const Vec<S>& force);
 
 /// A force of the system meeting U_J ≥ 0 if one exists, else the particular solution; the flag

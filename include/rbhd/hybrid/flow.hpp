@@ -1,4 +1,4 @@
-// rbhd — flows F_J (chapter eq. 4; MATH.md §2, §4; proofs/flow_gauss.md).
+// rbhd — flows F_J (chapter eq. 4; docs/conventions.md §2, §4; proofs/flow_gauss.md).
 //
 //   M q̈ = f + B_J λ_J,   A_J q̈ + Ȧ_J qd = 0.
 //

@@ -1,4 +1,4 @@
-// rbhd — guards G_{I,J} (chapter eq. 5) and the outlet G_I (eq. 8), as MATH.md §5 defines them.
+// rbhd — guards G_{I,J} (chapter eq. 5) and the outlet G_I (eq. 8), as docs/conventions.md §5 defines them.
 //
 // At a state of D_I the guard answers with the whole admissible set: every candidate (J, s) of the
 // scope — J ⊆ I_IV (impact) or J ⊆ I_FA (otherwise), α(J) ⊆ J, a slip sign for each tangential row
@@ -7,7 +7,7 @@
 //   impulsive:      U_J(P̂_J) ≥ 0,  A_k qd⁺ > 0 (normal k ∈ I_IV∖J),  s_i A_i qd⁺ > 0;
 //   non-impulsive:  U_J(λ_J) ⪰ 0,  A_k q̈ + Ȧ_k qd ≻ 0 (normal k ∈ I_FA∖J),  s_i (A_i q̈ + Ȧ_i qd) ≻ 0.
 // With a unique solution this is the formula test; otherwise one exact LP (rbhd/solve/lp.hpp).
-// ⪰ / ≻ are trending orders (MATH.md §5). For models constant along the flow (polyhedral, constant
+// ⪰ / ≻ are trending orders (docs/conventions.md §5). For models constant along the flow (polyhedral, constant
 // input) order 0 is exact. For others, a test that order 0 leaves open — a quantity zero now — is
 // read from the Taylor jet of the candidate's flow (rbhd/hybrid/trend.hpp), up to a stated order.
 // Frictionless, the set has exactly one element (proofs/frictionless_unique.md); with friction it

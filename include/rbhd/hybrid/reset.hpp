@@ -1,4 +1,4 @@
-// rbhd — resets R_{I,J} (chapter eq. 9; MATH.md §2; proofs/reset_projection.md): plastic impact into J,
+// rbhd — resets R_{I,J} (chapter eq. 9; docs/conventions.md §2; proofs/reset_projection.md): plastic impact into J,
 //
 //   M (qd⁺ − qd⁻) = B_J P̂_J,   A_J qd⁺ = 0,   q unchanged.
 //

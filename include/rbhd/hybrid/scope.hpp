@@ -1,4 +1,4 @@
-// rbhd — scopes of the guard (chapter eqs. 6–7; MATH.md §5).
+// rbhd — scopes of the guard (chapter eqs. 6–7; docs/conventions.md §5).
 #pragma once
 
 #include "rbhd/model/model.hpp"

@@ -1,4 +1,4 @@
-// rbhd — trending orders from Taylor jets (MATH.md §5), for models that vary along the flow.
+// rbhd — trending orders from Taylor jets (docs/conventions.md §5), for models that vary along the flow.
 //
 // The non-impulsive guard tests quantities g(t) along a candidate's flow with ⪰ and ≻: g ≻ 0 iff
 // the first non-zero of (g, ġ, g̈, …) is positive, g ⪰ 0 iff not −g ≻ 0. The Taylor coefficients
@@ -50,7 +50,7 @@ struct TrendDecision {
 };
 
 /// The trends along the flow of `sys` of U_J(λ_J) ⪰ 0 and, for the separating rows (k, σ), of
-/// σ w_k ≻ 0 (`strict`) or σ w_k ⪰ 0 (`weak`), read to `order` (MATH.md §5). A quantity zero to the
+/// σ w_k ≻ 0 (`strict`) or σ w_k ⪰ 0 (`weak`), read to `order` (docs/conventions.md §5). A quantity zero to the
 /// last order counts as ⪰ 0 and not ≻ 0, and makes the decision `decided = false` unless another
 /// quantity already fails.
 template <class S>

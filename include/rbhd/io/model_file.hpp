@@ -1,4 +1,4 @@
-// rbhd — model files (../shared/spec/INTERFACE.md §1): JSON → a scalar-free ModelSpec of parsed
+// rbhd — model files (docs/model-format.md): JSON → a scalar-free ModelSpec of parsed
 // expressions, then a model in any scalar: a PolyhedralModel when the structure is polyhedral
 // (constant M, affine gaps and potential, constant tangential rows, forces affine in u only), so
 // every instantaneous answer is exact, else an ExpressionModel (rbhd/io/expression_model.hpp).

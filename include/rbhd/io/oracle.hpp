@@ -1,4 +1,4 @@
-// rbhd — the JSON-lines oracle (../shared/spec/INTERFACE.md §4): one request object → one answer
+// rbhd — the JSON-lines oracle (docs/protocol.md §4): one request object → one answer
 // object, for every op and scalar. The command line (src/cli/main.cpp) is a thin shell around it.
 #pragma once
 

@@ -1,4 +1,4 @@
-// rbhd — files drawn from a `simulate` answer (INTERFACE.md §3 `--csv`, `--svg`): the answer object
+// rbhd — files drawn from a `simulate` answer (docs/protocol.md §3 `--csv`, `--svg`): the answer object
 // of the JSON-lines op with "trajectory": true (dense output points {t, j, mode, q, qd, lambda, gaps}).
 #pragma once
 

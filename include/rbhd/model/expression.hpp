@@ -1,4 +1,4 @@
-// rbhd — model-file expressions (INTERFACE.md §1): parsed once, evaluated in any scalar or dual.
+// rbhd — model-file expressions (docs/model-format.md §3): parsed once, evaluated in any scalar or dual.
 //
 // Grammar (whitespace is ignored; ^ is right-associative and binds tighter than unary minus, so
 // -x^2 = -(x^2) and 2^3^2 = 2^9):
@@ -74,7 +74,7 @@ template <class B> const B& literal_value(const Node& n) {
 
 }  // namespace expression_detail
 
-/// An expression of INTERFACE.md §1 over a fixed list of variable names.
+/// An expression of docs/model-format.md §3 over a fixed list of variable names.
 class Expression {
  public:
   /// The constant 0.

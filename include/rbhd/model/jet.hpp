@@ -14,7 +14,7 @@
 //
 // Jets compose with duals (rbhd/model/dual.hpp): Dual<Jet<S>> is a Jacobian entry along the curve,
 // which is how a LagrangianModel gives A(q(t)) and the Coriolis term along a flow. The guard reads
-// the trending orders of MATH.md §5 from them (rbhd/hybrid/trend.hpp).
+// the trending orders of docs/conventions.md §5 from them (rbhd/hybrid/trend.hpp).
 #pragma once
 
 #include "rbhd/core/error.hpp"

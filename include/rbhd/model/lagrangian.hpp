@@ -104,7 +104,7 @@ template <class S, class F> class LagrangianModel {
     return Y;
   }
 
-  /// The model along a curve, for the trending orders of MATH.md §5: the Taylor coefficients of
+  /// The model along a curve, for the trending orders of docs/conventions.md §5: the Taylor coefficients of
   /// M(q(t)), f = Y − C qd − N at (t₀ + t, q(t), qd(t), u) and A(q(t)), from jets (rbhd/model/jet.hpp).
   /// q and qd hold the curve's coefficients (q[p] the coefficient of t^p); u is held constant.
   ModelJet<S> along(const S& t0, const Vec<S>& u, const std::vector<Vec<S>>& q, const std::vector<Vec<S>>& qd) const {

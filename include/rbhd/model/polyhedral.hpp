@@ -1,6 +1,6 @@
 // rbhd — polyhedral models: constant SPD M, affine gaps a_k(q) = c_k·q + d_k, constant velocity rows
 // for tangential constraints, and the applied force Y = Y₀ + G u (u ∈ Rᵖ, constant along a flow).
-// C = 0, N = 0, Ȧ = 0, so every quantity a guard decides is constant along a flow (MATH.md §5).
+// C = 0, N = 0, Ȧ = 0, so every quantity a guard decides is constant along a flow (docs/conventions.md §5).
 #pragma once
 
 #include "rbhd/model/model.hpp"

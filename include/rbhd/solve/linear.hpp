@@ -1,5 +1,5 @@
 // rbhd — exact linear algebra for any scalar: field operations and comparisons only (no sqrt), so
-// the same code is exact in rational and rounding-aware in floating scalars (MATH.md §7).
+// the same code is exact in rational and rounding-aware in floating scalars (docs/conventions.md §7).
 #pragma once
 
 #include "rbhd/core/scalar.hpp"

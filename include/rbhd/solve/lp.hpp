@@ -5,7 +5,7 @@
 // iff the LP is feasible and (there are no strict rows or t* > 0). Solved by the two-phase dense
 // simplex method with Bland's rule, which terminates; in rational arithmetic every step is exact, so
 // the answer is exact. This one LP decides modes (1), candidate admissibility with redundant rows
-// (MATH.md §2, §5) and achievable transitions.
+// (docs/conventions.md §2, §5) and achievable transitions.
 #pragma once
 
 #include "rbhd/core/scalar.hpp"
@@ -25,14 +25,14 @@ template <class S> class LinearSystem {
   explicit LinearSystem(Eigen::Index variables) : n_(variables) { rows_.reserve(8); }  // one allocation for a typical candidate
   Eigen::Index variables() const { return n_; }
   /// The rows a·x + c = 0, ≥ 0, > 0. `scale` is the size of the terms that formed a and c (for the
-  /// tolerance policy, MATH.md §7); by default the size of a and c themselves.
+  /// tolerance policy, docs/conventions.md §7); by default the size of a and c themselves.
   void equal(const Vec<S>& a, const S& c, const S& scale = S(0)) { add(Row::eq, a, c, scale); }
   void at_least(const Vec<S>& a, const S& c, const S& scale = S(0)) { add(Row::ge, a, c, scale); }
   void greater(const Vec<S>& a, const S& c, const S& scale = S(0)) { add(Row::gt, a, c, scale); }
   /// A witness with the largest common strict slack (capped at 1), or nothing if infeasible.
   std::optional<Feasible<S>> solve() const;
   /// The smallest value a·x + c over the inequality rows at x (nothing if there are none): the
-  /// margin a decision had at its witness (MATH.md §7).
+  /// margin a decision had at its witness (docs/conventions.md §7).
   std::optional<S> smallest_inequality(const Vec<S>& x) const {
     std::optional<S> m;
     for (const auto& r : rows_)

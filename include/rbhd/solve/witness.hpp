@@ -1,4 +1,4 @@
-// rbhd — modes (1) for nonlinear gaps by a documented numerical search (MATH.md §3): for each normal
+// rbhd — modes (1) for nonlinear gaps by a documented numerical search (docs/conventions.md §3): for each normal
 // set N, find q in the configuration box with a_N(q) = 0 and a_k(q) ≥ 0 for the other normals.
 //
 // Search: deterministic multistart (the box centre, then Halton points) of Levenberg–Marquardt on the
@@ -131,7 +131,7 @@ SearchedModes<double> search_modes(const Lo& lo, const Hi& hi, const Vec<double>
   return out;
 }
 
-/// A lower bound on Γ̃ for a model whose quantities vary with the state (MATH.md §3: "for other
+/// A lower bound on Γ̃ for a model whose quantities vary with the state (docs/conventions.md §3: "for other
 /// models a lower bound from witness search, labelled as such"). For each (I, J) ∈ Γ the search starts
 /// at the mode witness of I ∪ J (polished by Newton's minimum-norm steps on a_{I∪J} = 0 in S, so its
 /// normals touch to S's precision) and tries the guard of I at the velocities in ker A_I: zero, ± each
