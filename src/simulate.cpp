@@ -24,6 +24,7 @@ const char* to_string(EventCause c) {
     case EventCause::stick_to_slip: return "stick_to_slip";
     case EventCause::slip_to_stick: return "slip_to_stick";
     case EventCause::chain: return "chain";
+    case EventCause::zeno_limit: return "zeno_limit";
   }
   return "?";
 }
@@ -31,6 +32,9 @@ const char* to_string(EventCause c) {
 template std::optional<double> zeno_accumulation<double>(const std::vector<double>&, int);
 template std::optional<mp50> zeno_accumulation<mp50>(const std::vector<mp50>&, int);
 template std::optional<mp100> zeno_accumulation<mp100>(const std::vector<mp100>&, int);
+template std::optional<AccumulationBracket<double>> zeno_bracket<double>(const std::vector<double>&, const double&, int);
+template std::optional<AccumulationBracket<mp50>> zeno_bracket<mp50>(const std::vector<mp50>&, const mp50&, int);
+template std::optional<AccumulationBracket<mp100>> zeno_bracket<mp100>(const std::vector<mp100>&, const mp100&, int);
 
 }  // namespace rbhd
 

@@ -1,7 +1,7 @@
-// Explicit instantiation of `simulate` for one model type (see rbhd/impl/simulate.ipp).
+// Explicit instantiation of `simulate` for one model type (the definitions: rbhd/hybrid/simulate/).
 #pragma once
 
-#include "rbhd/impl/simulate.ipp"
+#include "rbhd/hybrid/simulate.hpp"
 
 #define RBHD_INSTANTIATE_SIMULATE(MODEL)                                                            \
   namespace rbhd {                                                                                  \

@@ -113,6 +113,8 @@ void print_text(const std::string& op, const json& a, const rbhd::ConstraintSet&
       << vec_text(f["q"]) << ", qd = " << vec_text(f["qd"]) << "\n";
     if (!a["message"].get<std::string>().empty()) o << "  " << a["message"].get<std::string>() << "\n";
     if (!a["accumulation_time"].is_null()) o << "  accumulation time ≈ " << text(a["accumulation_time"]) << "\n";
+    if (a.contains("accumulation") && !a["accumulation"].is_null())
+      o << "  t∞ ∈ [" << text(a["accumulation"]["lower"]) << ", " << text(a["accumulation"]["upper"]) << "]\n";
     o << "  " << a["stats"]["steps"] << " steps, " << a["stats"]["evaluations"] << " evaluations, " << a["events"].size() << " events\n";
   } else if (op == "check") {
     o << (a["valid"].get<bool>() ? "valid" : "invalid") << (a["polyhedral"].get<bool>() ? " (polyhedral: exact answers)" : "") << "\n";
@@ -154,12 +156,16 @@ int main(int argc, char** argv) {
   common(rst), state(rst);
   rst->add_option("--from", from)->required();
   rst->add_option("--to", to)->required();
-  std::string until, tol, max_step, output_step, csv, svg;
+  std::string until, tol, max_step, output_step, csv, svg, zeno;
+  bool progress = false;
   auto* sim = app.add_subcommand("simulate", "the hybrid execution from (mode, q, qd) until --until");
   common(sim), state(sim), input(sim);
   sim->add_option("--mode", mode, "initial mode: constraint names, comma-separated, {} for none")->required();
   sim->add_option("--until", until, "final time")->required();
-  sim->add_option("--tol", tol, "integration tolerance (default 1e-12 double, 1e-40 mp50, 1e-80 mp100)");
+  sim->add_option("--tol", tol, "integration tolerance (default 1e-14 double, 1e-47 mp50, 1e-97 mp100)");
+  sim->add_option("--zeno", zeno, "at accumulating impacts: stop (default) or continue past t∞ from the limit")
+      ->check(CLI::IsMember({"stop", "continue"}));
+  sim->add_flag("--progress", progress, "print the time reached and the events so far to stderr (default when stderr is a terminal)");
   sim->add_option("--max-step", max_step, "largest integration step");
   sim->add_option("--output-step", output_step, "spacing of the dense output points (--csv, --svg)");
   sim->add_option("--csv", csv, "write the trajectory (t, j, mode, q, qd, λ, gaps) to this file");
@@ -214,6 +220,7 @@ int main(int argc, char** argv) {
     if (!tol.empty()) req["tol"] = tol;
     if (!max_step.empty()) req["max_step"] = max_step;
     if (!output_step.empty()) req["output_step"] = output_step;
+    if (!zeno.empty()) req["zeno"] = zeno;
     if (!csv.empty() || !svg.empty()) req["trajectory"] = true;
   }
   json a = oracle->answer(req);
@@ -235,6 +242,11 @@ int main(int argc, char** argv) {
     print_text(op, a, oracle->spec().K, oracle->spec().polyhedral());
   } else {
     std::cerr << "rbhd: " << a["error"]["code"].get<std::string>() << ": " << a["error"]["message"].get<std::string>() << "\n";
+  }
+  // An execution that stopped on a failure (step_failure, instantaneous_cycle) is not an answer: exit 1.
+  if (op == "simulate" && a["ok"].get<bool>()) {
+    const std::string status = a["status"].get<std::string>();
+    return status == "step_failure" || status == "instantaneous_cycle" ? 1 : 0;
   }
   if (a["ok"].get<bool>()) return 0;
   return rbhd::is_query_error(a["error"]["code"].get<std::string>()) ? 1 : 2;

@@ -1,30 +1,20 @@
 // rbhd — hybrid executions (MATH.md §6): follow the flow F_I of the current mode until an event,
 // let the guard (5) decide the next mode, apply the reset (9), and go on, in hybrid time (t, j).
 //
-//  - Between events F_I is integrated by Boost.Odeint dense-output steppers: Dormand–Prince 5(4)
-//    for double, Bulirsch–Stoer (variable order) for the multiprecision scalars, whose tolerances
-//    1e-30…1e-60 an order-5 method would need millions of steps for.
-//  - Drift: after each step with a_I(q) or A_I qd beyond the scalar's tolerance, (q, qd) is projected
-//    back — q by Newton steps along M⁻¹A_Iᵀ, qd by the reset (9) into I itself (the M-orthogonal
-//    projection onto ker A_I). The correction is of the size of the local error, so the order stays.
-//  - Events (watched functions of the current arc, each "reaches zero from above"):
-//      impact         a_k(q) of a normal k ∉ I;
-//      liftoff        λ_k of a normal k ∈ I;
-//      stick_to_slip  U_i(λ) = μ_i λ_α(i) − |λ_i| of a tangential i ∈ I;
-//      slip_to_stick  s_i A_i qd of a sliding row i.
-//    Each step is cut into `samples` pieces of the dense output; a sign change is located by TOMS 748
-//    to the scalar's precision. A gap or sliding velocity whose derivative goes from negative to
-//    positive inside a piece has its minimum located too, so a dip below zero and back within one
-//    step (grazing) is found although both ends are positive.
-//  - At an event the state is the last one before the crossing, with the crossing gap or sliding
-//    velocity snapped to zero (a change of the size of the location error); the guard at it decides.
-//    A liftoff or stick-to-slip is a tie at order 0 of the trending orders (λ_k = 0 while the gap's
-//    acceleration is 0); it is decided by the guard at a look-ahead state on I's flow where the
-//    crossing function is clearly negative (|g| ≈ √ε·scale), the first-order trend.
-//  - One admissible element → reset and go on; chains at one instant are followed until the mode
-//    stays, at most 2|K| + 2 steps. None → no_admissible_mode; several → ambiguous (with the set).
-//  - Zeno: event instants whose gaps shrink geometrically (ratios in (0, 0.99] over `zeno_window`
-//    intervals) with accumulation point t∞ = t_n + Δ_n r/(1 − r) before `until` stop with zeno.
+// The method, one file each under rbhd/hybrid/simulate/:
+//  - execution.hpp   the loop: integrate an arc, stop at its first event, settle the transitions there;
+//  - watch.hpp       the watched functions of an arc (impact, liftoff, stick_to_slip, slip_to_stick);
+//  - locate.hpp      their crossings on a step's dense output, grazing dips included;
+//  - projection.hpp  the state kept on the manifold of the current mode (a_I = 0, A_I qd = 0);
+//  - zeno.hpp        accumulating impacts: a bracket of t∞, and the limit to continue from;
+//  - rbhd/core/odeint.hpp  the steppers (Dormand–Prince 5(4) in double, Bulirsch–Stoer in mp50/mp100).
+//
+// Tolerance policy (MATH.md §6): the start state is a user's input and is checked strictly (D_I0 with
+// the scale-relative tolerance of MATH.md §7). Every later state is the simulator's own: it is
+// projected onto the current mode's manifold to the scalar's precision before each guard, event and
+// domain test, and every zero test reads the run's scales as a floor (Snapshot::floor: the initial
+// |q| and gaps; the initial |qd|, |q̈₀|·(until − t0) and √(|q̈₀|·L)), never only the size of the
+// quantity itself, which is zero for a velocity at rest.
 #pragma once
 
 #include "rbhd/hybrid/guard.hpp"
@@ -39,8 +29,17 @@ namespace rbhd {
 enum class SimulationStatus { reached_time, no_admissible_mode, ambiguous, zeno, instantaneous_cycle, step_failure };
 const char* to_string(SimulationStatus s);
 
-enum class EventCause { start, impact, liftoff, stick_to_slip, slip_to_stick, chain };
+enum class EventCause { start, impact, liftoff, stick_to_slip, slip_to_stick, chain, zeno_limit };
 const char* to_string(EventCause c);
+
+/// At accumulating impacts: stop with status zeno, or record a zeno_limit event at t∞, move to the
+/// limit state and mode, and go on.
+enum class ZenoPolicy { stop, continue_past };
+
+/// An interval that contains the accumulation time t∞ of Zeno impacts (rbhd/hybrid/simulate/zeno.hpp).
+template <class S> struct AccumulationBracket {
+  S lower, upper;
+};
 
 /// An input u(t); an empty function means u = 0.
 template <class S> using InputFunction = std::function<Vec<S>(const S& t)>;
@@ -55,6 +54,10 @@ template <class S> struct SimulationOptions {
   S drift = S(1);              ///< drift allowed after a step, in units of tol (0: project beyond rounding)
   S output_step = S(0);        ///< dense output every output_step (0: the end of each step)
   bool record = true;          ///< keep the trajectory samples
+  S zeno_width = S(1e-6);      ///< follow accumulating impacts until t∞'s bracket is this narrow (relative)
+  ZenoPolicy zeno = ZenoPolicy::stop;
+  /// Called at most twice a second of wall-clock time with the time reached and the events so far.
+  std::function<void(const S& t, std::size_t events)> progress;
 };
 
 /// One transition (t, j) → (t, j + 1).
@@ -100,7 +103,8 @@ template <class S> struct Simulation {
   Mode mode;                              ///< final mode
   State<S> x;                             ///< final state
   std::vector<Candidate<S>> admissible;   ///< the admissible set at an ambiguous stop
-  std::optional<S> accumulation_time;     ///< zeno: the estimated t∞
+  std::optional<S> accumulation_time;     ///< zeno: the estimate of t∞, the middle of `accumulation`
+  std::optional<AccumulationBracket<S>> accumulation;  ///< zeno: an interval that contains t∞
   SimulationStats stats;
 };
 
@@ -116,7 +120,18 @@ Simulation<typename Mdl::Scalar> simulate(const Mdl& m, Mode I0, const State<typ
                                           const typename Mdl::Scalar& t0 = typename Mdl::Scalar(0));
 
 /// The accumulation time of event instants t_1 < t_2 < … if their last `window` intervals shrink
-/// geometrically (each ratio Δ_{k+1}/Δ_k in (0, 0.99]), else nothing.
+/// geometrically (each ratio Δ_{k+1}/Δ_k in (0, 0.99]), else nothing: the point estimate
+/// t_n + Δ_n r/(1 − r) with r the geometric mean of the window's ratios.
 template <class S> std::optional<S> zeno_accumulation(const std::vector<S>& instants, int window);
 
+/// A bracket of the accumulation time when the instants shrink geometrically and their ratios are
+/// monotone over the window: non-decreasing and at most `speed_ratio` (the ratio of the speeds after
+/// the last two impacts, the ratios' limit for rocking), or non-increasing. Else nothing.
+template <class S>
+std::optional<AccumulationBracket<S>> zeno_bracket(const std::vector<S>& instants, const S& speed_ratio, int window);
+
 }  // namespace rbhd
+
+// The definitions, for any model type (a user's own included); the built-in ones are instantiated
+// once in the library (src/simulate*.cpp).
+#include "rbhd/hybrid/simulate/execution.hpp"

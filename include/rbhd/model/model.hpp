@@ -68,6 +68,14 @@ template <class S> struct ModelJet {
   std::vector<Mat<S>> A;
 };
 
+/// Floors of the zero tests of gaps and velocities (MATH.md §6): in gap_scale and velocity_scale,
+/// each |q_j| counts at least `q` and each |qd_j| at least `qd`. Zero (the default) for a user's
+/// input, which is tested strictly; an execution sets them from its own scales, so that a velocity
+/// that is zero at rest, which has no scale of its own, is tested against the run's velocities.
+template <class S> struct ZeroFloor {
+  S q = S(0), qd = S(0);
+};
+
 /// Everything the components need at one (t, q, qd, u): the model evaluated once, validated.
 /// It refers to the model's constraint set (like a view): it must not outlive the model.
 template <class S> struct Snapshot {
@@ -88,17 +96,28 @@ template <class S> struct Snapshot {
   Vec<S> u;
   std::function<ModelJet<S>(const S&, const Vec<S>&, const std::vector<Vec<S>>&, const std::vector<Vec<S>>&)> along;
 
+  ZeroFloor<S> floor;  ///< zero for a user's input; the run's scales inside an execution
+
   const ConstraintSet& constraints() const { return *K; }
   Eigen::Index n() const { return q.size(); }
-  /// Tolerance scale of a_k(q): the size of the terms of an affine gap, Σ_j |A_kj q_j| + |a_k|.
-  S gap_scale(std::size_t k) const {
-    return dot_scale<S>(A.row(static_cast<Eigen::Index>(k)).transpose(), q) + abs_value(S(gap[k]));
-  }
+  /// Tolerance scale of a_k(q): the size of the terms of an affine gap, Σ_j |A_kj| max(|q_j|, floor.q) + |a_k|.
+  S gap_scale(std::size_t k) const { return row_scale(k, q, floor.q) + abs_value(S(gap[k])); }
   bool touching(std::size_t k) const { return Tolerance<S>::is_zero(gap[k], gap_scale(k)); }
-  /// A_k qd and its sign under the tolerance policy.
+  /// A_k qd, its tolerance scale Σ_j |A_kj| max(|qd_j|, floor.qd), and its sign under the policy.
   S velocity(std::size_t k) const { return A.row(static_cast<Eigen::Index>(k)).dot(qd); }
-  int velocity_sign(std::size_t k) const {
-    return Tolerance<S>::sign(velocity(k), dot_scale<S>(A.row(static_cast<Eigen::Index>(k)).transpose(), qd));
+  S velocity_scale(std::size_t k) const { return row_scale(k, qd, floor.qd); }
+  int velocity_sign(std::size_t k) const { return Tolerance<S>::sign(velocity(k), velocity_scale(k)); }
+
+ private:
+  S row_scale(std::size_t k, const Vec<S>& v, const S& least) const {
+    const auto row = A.row(static_cast<Eigen::Index>(k));
+    if (least == S(0)) return dot_scale<S>(row.transpose(), v);
+    S s(0);
+    for (Eigen::Index j = 0; j < v.size(); ++j) {
+      const S a = abs_value(S(v[j]));
+      s += abs_value(S(row[j])) * (a < least ? least : a);
+    }
+    return s;
   }
 };
 

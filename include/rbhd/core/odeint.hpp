@@ -1,0 +1,45 @@
+// rbhd — Boost.Odeint glue: the value types of the multiprecision scalars (PLATFORM.md §2) and the
+// dense-output stepper of each scalar, which the executions integrate with (rbhd/hybrid/simulate.hpp).
+#pragma once
+
+#include "rbhd/core/scalar.hpp"
+
+#include <boost/numeric/odeint.hpp>
+
+#include <type_traits>
+#include <vector>
+
+// PLATFORM.md §2: in Boost 1.74 number<>::value_type is the number itself, so odeint's value-type
+// chain recurses; name the value type of each multiprecision scalar explicitly.
+namespace boost::numeric::odeint::detail {
+template <> struct extract_value_type<rbhd::mp50, void> { using type = rbhd::mp50; };
+template <> struct extract_value_type<rbhd::mp100, void> { using type = rbhd::mp100; };
+}  // namespace boost::numeric::odeint::detail
+
+namespace rbhd::detail {
+
+/// The integration tolerance of an execution when the caller gives none (see README, "Event times"):
+/// a few hundred ε, the tightest at which each stepper still converges in its scalar, so the event
+/// times carry the arithmetic's error and not the integration's.
+template <class S> S default_simulation_tolerance() {
+  if constexpr (std::is_same_v<S, double>) return 1e-14;
+  else if constexpr (std::is_same_v<S, mp50>) return S("1e-47");
+  else return S("1e-97");
+}
+
+/// Calls `f` with a dense-output stepper for the state type std::vector<S>: Dormand–Prince 5(4) in
+/// double; Bulirsch–Stoer (extrapolation, variable order) in mp50 and mp100, where an order-5 method
+/// would need millions of steps for tolerances of 1e-30 and below. `max_step` 0 means no limit.
+template <class S, class F> void with_dense_stepper(const S& tol, const S& max_step, F&& f) {
+  using namespace boost::numeric::odeint;
+  using V = std::vector<S>;
+  if constexpr (std::is_same_v<S, double>) {
+    using Dopri = runge_kutta_dopri5<V, S, V, S>;
+    if (max_step > S(0)) f(make_dense_output(tol, tol, max_step, Dopri()));
+    else f(make_dense_output(tol, tol, Dopri()));
+  } else {
+    f(bulirsch_stoer_dense_out<V, S, V, S>(tol, tol, S(1), S(1), max_step));
+  }
+}
+
+}  // namespace rbhd::detail

@@ -1,0 +1,442 @@
+// rbhd — executions: the loop (MATH.md §6; the method in rbhd/hybrid/simulate.hpp).
+//
+//   run:     check the user's start state strictly, set the run's scales, settle at t0, then arcs
+//            until `until` or a stop;
+//   arc:     integrate F_I step by step; the first crossing of a watched function in a step ends the
+//            arc at the event; otherwise correct the drift and go on;
+//   event:   snap the state at the crossing, then settle;
+//   settle:  the guard decides at the (projected) state; one admissible element → reset and repeat
+//            until the mode stays (a chain, at most 2|K| + 2 steps); none → no_admissible_mode;
+//            several → ambiguous; accumulating impacts → zeno (or its limit).
+#pragma once
+
+#include "rbhd/core/odeint.hpp"
+#include "rbhd/hybrid/flow.hpp"
+#include "rbhd/hybrid/guard.hpp"
+#include "rbhd/hybrid/reset.hpp"
+#include "rbhd/hybrid/scope.hpp"
+#include "rbhd/hybrid/simulate.hpp"
+#include "rbhd/hybrid/simulate/locate.hpp"
+#include "rbhd/hybrid/simulate/projection.hpp"
+#include "rbhd/hybrid/simulate/watch.hpp"
+#include "rbhd/hybrid/simulate/zeno.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace rbhd {
+
+namespace detail {
+
+/// The run's scales (MATH.md §6), the floors of every zero test inside an execution: |q_j| counts at
+/// least L = the largest |q_j| and |a_k| at the start; |qd_j| at least the largest initial |qd_j|,
+/// the speed |q̈₀|·(until − t0) the free acceleration q̈₀ = M⁻¹f reaches over the run, and √(|q̈₀| L),
+/// the speed of a fall through L.
+template <class S> ZeroFloor<S> run_scales(const Snapshot<S>& s, const S& duration) {
+  using std::sqrt;
+  ZeroFloor<S> z;
+  z.q = std::max(max_abs<S>(Mat<S>(s.q)), s.gap.size() ? max_abs<S>(Mat<S>(s.gap)) : S(0));
+  const S a = max_abs<S>(Mat<S>(s.Minv * s.f));
+  z.qd = std::max({max_abs<S>(Mat<S>(s.qd)), S(a * duration), S(sqrt(S(a * z.q)))});
+  return z;
+}
+
+template <Model Mdl> class Execution {
+ public:
+  using S = typename Mdl::Scalar;
+  using Vector = std::vector<S>;
+
+  Execution(const Mdl& m, const InputFunction<S>& u, const S& until, const SimulationOptions<S>& o)
+      : m_(m), K_(m.constraints()), u_(u), until_(until), o_(o) {
+    if (o_.tol == S(0)) o_.tol = default_simulation_tolerance<S>();
+  }
+
+  Simulation<S> run(Mode I0, const State<S>& x0, const S& t0) {
+    r_.t = t0_ = t0;
+    r_.mode = I0;
+    r_.x = x0;
+    const Snapshot<S> s0 = snapshot(m_, x0, Input<S>{t0, input(t0)});
+    require_in_domain(s0, I0);  // a user's input: the strict test; errors before starting are thrown
+    project_.floor = run_scales(s0, S(until_ - t0));
+    wall_ = std::chrono::steady_clock::now();
+    try {
+      settle(EventCause::start, std::nullopt, std::nullopt);
+      while (!stopped_) {
+        if (!(r_.t < until_)) {
+          r_.status = SimulationStatus::reached_time;
+          break;
+        }
+        with_dense_stepper(o_.tol, o_.max_step, [&](const auto& stepper) { arc(stepper); });
+      }
+    } catch (const Error& e) {
+      stop(SimulationStatus::step_failure, std::string(e.code()) + ": " + e.what());
+    } catch (const std::exception& e) {
+      stop(SimulationStatus::step_failure, e.what());
+    }
+    return std::move(r_);
+  }
+
+ private:
+  const Mdl& m_;
+  const ConstraintSet& K_;
+  const InputFunction<S>& u_;
+  S until_;
+  SimulationOptions<S> o_;
+  Simulation<S> r_;
+  Projector<Mdl> project_{m_, {}};
+  Slip slip_;                 // slip of the current arc
+  bool stopped_ = false;
+  std::vector<S> instants_;   // distinct impact instants, for Zeno
+  S speed_ratio_ = S(1);      // speed after the last impact over the one before
+  S last_kinetic_ = S(0);     // kinetic energy after the last impact
+  S t0_ = S(0);
+  std::chrono::steady_clock::time_point wall_;
+
+  Vec<S> input(const S& t) const { return u_ ? u_(t) : Vec<S>(Vec<S>::Zero(m_.inputs())); }
+  Snapshot<S> snap(const S& t, const State<S>& x) const { return project_.snap(t, input(t), x); }
+
+  void stop(SimulationStatus s, std::string message) {
+    if (stopped_) return;
+    stopped_ = true;
+    r_.status = s;
+    r_.message = std::move(message);
+  }
+
+  /// q̈ and λ of the current arc's mode at a snapshot (no domain check: stages may leave it slightly).
+  std::pair<Vec<S>, Vec<S>> acceleration(const Snapshot<S>& s) {
+    ++r_.stats.evaluations;
+    const ContactSystem<S> sys = contact_system(s, r_.mode, slip_, Case::non_impulsive);
+    RBHD_THROW_UNLESS(sys.force.consistent, "singular_constraints",
+                      "the constraint equations of mode " << K_.label(r_.mode) << " have no solution at t = " << to_string(s.t));
+    Vec<S> lambda = admissible_witness(s, sys).first;
+    return {sys.motion(lambda), std::move(lambda)};
+  }
+
+  Probe<S> probe_at(const S& t, const State<S>& x, const std::vector<Watch>& w) {
+    const Snapshot<S> s = snap(t, x);
+    const auto [qdd, lambda] = acceleration(s);
+    return probe(s, r_.mode, qdd, lambda, w);
+  }
+
+  static State<S> split(const Vector& v) {
+    const auto n = static_cast<Eigen::Index>(v.size() / 2);
+    State<S> x{Vec<S>(n), Vec<S>(n)};
+    for (Eigen::Index i = 0; i < n; ++i) {
+      x.q[i] = v[static_cast<std::size_t>(i)];
+      x.qd[i] = v[static_cast<std::size_t>(i + n)];
+    }
+    return x;
+  }
+  static Vector join(const State<S>& x) {
+    Vector v(static_cast<std::size_t>(2 * x.q.size()));
+    for (Eigen::Index i = 0; i < x.q.size(); ++i) {
+      v[static_cast<std::size_t>(i)] = x.q[i];
+      v[static_cast<std::size_t>(i + x.q.size())] = x.qd[i];
+    }
+    return v;
+  }
+
+  void report_progress() {
+    if (!o_.progress) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - wall_ < std::chrono::milliseconds(500)) return;
+    wall_ = now;
+    o_.progress(r_.t, r_.events.size());
+  }
+
+  // ---- one arc ---------------------------------------------------------------------------------
+
+  /// One arc with a fresh copy of `prototype`. After a drift projection the stepper restarts from a
+  /// fresh copy too: Boost 1.74's bulirsch_stoer_dense_out, re-initialised while its order is at the
+  /// maximum, reads past its cost table in the first step (found by ASan); a fresh copy starts at the
+  /// middle order, where that cannot happen.
+  template <class Stepper> void arc(const Stepper& prototype) {
+    std::optional<Stepper> stepper(prototype);
+    const std::vector<Watch> w = watches(K_, r_.mode, m_.sliding_friction(), slip_);
+    r_.arcs.push_back(Arc<S>{r_.t, r_.t, r_.events.size(), r_.mode, slip_});  // its end moves with each step
+    const auto rhs = [&](const Vector& v, Vector& dv, const S& t) {
+      const State<S> x = split(v);
+      const Vec<S> qdd = acceleration(snap(t, x)).first;
+      dv.resize(v.size());
+      for (Eigen::Index i = 0; i < x.q.size(); ++i) {
+        dv[static_cast<std::size_t>(i)] = x.qd[i];
+        dv[static_cast<std::size_t>(i + x.q.size())] = qdd[i];
+      }
+    };
+    S dt = until_ - r_.t;
+    if (o_.max_step > S(0) && o_.max_step < dt) dt = o_.max_step;
+    stepper->initialize(join(r_.x), r_.t, S(dt / S(16)));
+    Probe<S> start = probe_at(r_.t, r_.x, w);
+    S next_output = r_.t;
+    while (true) {
+      RBHD_THROW_UNLESS(r_.stats.steps < o_.max_steps, "step_failure",
+                        "more than " << o_.max_steps << " integration steps (options.max_steps) before t = " << to_string(r_.t));
+      const auto [ta, tb_raw] = stepper->do_step(rhs);
+      ++r_.stats.steps;
+      const S tb = tb_raw < until_ ? S(tb_raw) : until_;
+      const auto dense = [&](const S& t) {
+        Vector y(2 * static_cast<std::size_t>(m_.n()));
+        stepper->calc_state(t, y);
+        return split(y);
+      };
+      const auto at = [&](const S& t) { return probe_at(t, dense(t), w); };
+      // The pieces of [ta, tb]: a sign change or a hidden minimum in the earliest piece is the event.
+      std::optional<Found<S>> found;
+      Probe<S> a = start, b = start;
+      for (int piece = 1; piece <= o_.samples && !found; ++piece) {
+        b = at(piece == o_.samples ? tb : S(ta + (tb - ta) * S(piece) / S(o_.samples)));
+        found = scan(at, w, a, b);
+        if (!found) a = b;
+      }
+      if (found) {
+        record_until(next_output, found->t, dense);
+        event(*found, w, b, dense, at);
+        return;
+      }
+      record_until(next_output, tb, dense);
+      r_.arcs.back().t1 = tb;
+      if (!(tb < until_)) {
+        r_.t = until_;
+        r_.x = dense(until_);
+        project_.onto(r_.t, input(r_.t), r_.x, r_.mode);  // the final state is the simulator's own too
+        return;
+      }
+      // Drift of a_I(q) = 0 and A_I qd = 0 within the tolerance is the integration error itself and
+      // is left (restarting costs Bulirsch–Stoer its order); beyond it the state is projected and
+      // the stepper restarts from the projected state.
+      State<S> x = split(stepper->current_state());
+      const S allowed_q = o_.drift * o_.tol * (S(1) + Projector<Mdl>::size_of(x.q));
+      const S allowed_qd = o_.drift * o_.tol * (S(1) + Projector<Mdl>::size_of(x.qd));
+      const bool moved_q = project_.position(tb, input(tb), x, r_.mode, allowed_q);
+      const bool moved_qd = project_.velocity(tb, input(tb), x, r_.mode, allowed_qd);
+      if (moved_q || moved_qd) {
+        ++r_.stats.projections;
+        const S dt_next = stepper->current_time_step();
+        stepper.emplace(prototype);
+        stepper->initialize(join(x), tb, dt_next);
+      }
+      r_.t = tb;  // the state reached so far survives a later stop
+      r_.x = x;
+      start = probe_at(tb, x, w);
+      report_progress();
+    }
+  }
+
+  /// The event `found` of watch set `w`, in the piece that ended at probe `b`: the state at the
+  /// crossing, snapped; a look-ahead for force events; then the guard decides.
+  template <class Dense, class At>
+  void event(const Found<S>& found, const std::vector<Watch>& w, const Probe<S>& b, const Dense& dense, const At& at) {
+    const S te = found.t;
+    State<S> x = dense(te);
+    r_.arcs.back().t1 = te;
+    const Watch& c = w[found.watch];
+    const Probe<S> here = at(te);
+    // A force event (liftoff, stick to slip) is an order-0 tie: it is decided at a look-ahead state on
+    // I's flow where the crossing function is clearly negative, −η (proofs/simulate_method.md (c)).
+    std::optional<std::pair<S, State<S>>> ahead;
+    if (!has_derivative(c)) {
+      const std::size_t i = found.watch;
+      using std::sqrt;
+      const S eta = sqrt(S(std::numeric_limits<S>::epsilon())) * (S(1) + b.zero[i] / Tolerance<S>::relative());
+      S tl = b.t;
+      if (b.g[i] < -eta) {
+        const S pe = here.g[i] + eta;
+        if (pe > S(0)) tl = locate([&](const S& t) { return S(at(t).g[i] + eta); }, te, b.t, pe, S(b.g[i] + eta));
+      }
+      State<S> xl = dense(tl);
+      project_.onto(tl, input(tl), xl, r_.mode);
+      ahead.emplace(tl, std::move(xl));
+    }
+    if (c.cause == EventCause::impact) {
+      // Simultaneous impacts: every inactive gap whose root is te to the scalar's precision
+      // (|a_j| ≤ |A_j qd| τ + its zero tolerance, τ = 2¹⁰ ε (1 + |te|)) is snapped with it, so the
+      // guard sees all of them touching and decides with the full scope.
+      Mode snapped = r_.mode.with(c.constraint);
+      const S tau = Tolerance<S>::absolute(S(S(1) + abs_value(te)));
+      for (std::size_t i = 0; i < w.size(); ++i)
+        if (w[i].cause == EventCause::impact && abs_value(here.g[i]) <= abs_value(here.dg[i]) * tau + here.zero[i])
+          snapped = snapped.with(w[i].constraint);
+      project_.position(te, input(te), x, snapped);
+    } else if (c.cause == EventCause::slip_to_stick) {
+      project_.velocity(te, input(te), x, r_.mode.with(c.constraint));
+    }
+    r_.t = te;
+    r_.x = x;
+    settle(c.cause, c.constraint, ahead);
+  }
+
+  template <class Dense> void record_until(S& next, const S& t, const Dense& dense) {
+    if (!o_.record) return;
+    if (o_.output_step > S(0)) {
+      for (; !(t < next); next += o_.output_step) sample(next, dense(next));
+    } else {
+      sample(t, dense(t));
+    }
+  }
+
+  void sample(const S& t, const State<S>& x) {
+    if (!o_.record) return;
+    const Snapshot<S> s = snap(t, x);
+    r_.trajectory.push_back({t, r_.events.size(), r_.mode, x.q, x.qd, acceleration(s).second, s.gap});
+  }
+
+  // ---- events ---------------------------------------------------------------------------------
+
+  /// The guard decides at (t, x) in the current mode, and chains follow until the mode stays.
+  void settle(EventCause cause, std::optional<std::size_t> constraint, std::optional<std::pair<S, State<S>>> ahead) {
+    const std::size_t bound = 2 * K_.size() + 2;
+    bool by_trend = false;
+    project_.onto(r_.t, input(r_.t), r_.x, r_.mode);  // the guard reads the simulator's own state
+    for (std::size_t chain = 0;; ++chain) {
+      if (chain > bound) {
+        stop(SimulationStatus::instantaneous_cycle,
+             "more than 2|K| + 2 = " + std::to_string(bound) + " transitions at t = " + to_string(r_.t));
+        return;
+      }
+      const Snapshot<S> s = snap(r_.t, r_.x);
+      // Trends at order 0 only: the guard's jets hold u constant, while an execution's u(t) moves.
+      GuardResult<S> g = guard(s, r_.mode, 0);
+      // A force event is an order-0 tie (λ_k = 0 and the gap's acceleration 0): the first-order trend
+      // decides, read by the guard at the look-ahead state on I's flow. A chain at such an instant has
+      // no impact, so its resets are identities and every step of it is decided there too.
+      if (chain == 0 && ahead && g.kind == Case::non_impulsive && g.stays) by_trend = true;
+      if (by_trend) {
+        GuardResult<S> later = guard(snap(ahead->first, ahead->second), r_.mode, 0);
+        RBHD_THROW_UNLESS(chain > 0 || !later.stays, "step_failure",
+                          "at t = " << to_string(r_.t) << " a " << to_string(cause) << " of '" << K_[*constraint].name
+                                    << "' crosses zero, yet mode " << K_.label(r_.mode) << " stays admissible after it");
+        g.admissible = std::move(later.admissible);
+      }
+      if (g.admissible.empty()) {
+        stop(SimulationStatus::no_admissible_mode, "no admissible mode at t = " + to_string(r_.t) + " from mode " + K_.label(r_.mode));
+        return;
+      }
+      if (g.admissible.size() > 1) {
+        r_.admissible = g.admissible;
+        std::string list;
+        for (const auto& c : g.admissible) list += (list.empty() ? "" : ", ") + K_.label(c.mode);
+        stop(SimulationStatus::ambiguous, "several admissible modes at t = " + to_string(r_.t) + ": " + list);
+        return;
+      }
+      const Candidate<S>& c = g.admissible.front();
+      if (c.mode == r_.mode) {
+        slip_ = c.slip;
+        sample(r_.t, r_.x);
+        return;
+      }
+      const ResetResult<S> R = reset(s, r_.mode, c.mode, c.slip);
+      record(chain == 0 ? cause : EventCause::chain, chain == 0 ? constraint : std::nullopt, g.kind, c, R);
+      if (stopped_) return;
+    }
+  }
+
+  /// The transition to candidate c with reset R: the event, the new mode and state, and the limits.
+  void record(EventCause cause, std::optional<std::size_t> constraint, Case kind, const Candidate<S>& c, const ResetResult<S>& R) {
+    Event<S> e;
+    e.t = r_.t;
+    e.j = r_.events.size() + 1;
+    e.from = r_.mode;
+    e.to = c.mode;
+    e.cause = cause;
+    e.constraint = constraint;
+    e.kind = kind;
+    e.q = r_.x.q;
+    e.qd_minus = r_.x.qd;
+    e.qd_plus = R.qd;
+    if (kind == Case::impulsive) e.impulse = R.impulse;
+    e.slip = c.slip;
+    r_.events.push_back(e);
+    r_.x.qd = R.qd;
+    r_.mode = c.mode;
+    slip_ = c.slip;
+    // qd⁺ carries rounding of the size of qd⁻: the projection again (idempotent in exact arithmetic)
+    // brings A_J qd⁺ to the rounding of qd⁺ itself, which is what D_J's test measures.
+    project_.velocity(r_.t, input(r_.t), r_.x, r_.mode);
+    if (r_.events.size() >= o_.max_events) {
+      stop(SimulationStatus::step_failure, "more than " + std::to_string(o_.max_events) + " events (options.max_events)");
+      return;
+    }
+    if (kind == Case::impulsive) impact_instant(e);
+  }
+
+  /// Kinetic energy ½ qdᵀ M(q) qd.
+  S kinetic(const Vec<S>& q, const Vec<S>& qd) const { return S(qd.dot(m_.mass(q) * qd) / S(2)); }
+
+  /// Zeno (rbhd/hybrid/simulate/zeno.hpp): after each impact at a new instant, follow the impacts
+  /// until the bracket of t∞ is `zeno_width` narrow, then stop or continue past the limit.
+  void impact_instant(const Event<S>& e) {
+    if (!instants_.empty() && !(instants_.back() < e.t)) return;
+    using std::sqrt;
+    const S now = kinetic(e.q, e.qd_plus);
+    speed_ratio_ = last_kinetic_ > S(0) ? S(sqrt(S(now / last_kinetic_))) : S(1);
+    last_kinetic_ = now;
+    instants_.push_back(e.t);
+    const auto z = zeno_bracket(instants_, speed_ratio_, o_.zeno_window);
+    if (!z || until_ < z->lower) return;
+    const S width = z->upper - z->lower, size = std::max(abs_value(z->upper), S(z->upper - t0_));
+    const std::size_t n = instants_.size();
+    // Narrow enough, or the intervals are down to the instants' own precision (nothing more to learn).
+    const S last = instants_[n - 1] - instants_[n - 2];
+    const bool resolved = width <= o_.zeno_width * size ||
+                          last < S(S(std::numeric_limits<S>::epsilon()) * S(1 << 20) * (S(1) + abs_value(e.t)));
+    if (!resolved) return;
+    r_.accumulation = z;
+    r_.accumulation_time = S((z->lower + z->upper) / S(2));
+    if (o_.zeno == ZenoPolicy::stop || until_ < z->upper) {
+      stop(SimulationStatus::zeno, "impacts accumulate at t∞ ∈ [" + to_string(z->lower) + ", " + to_string(z->upper) + "]");
+      return;
+    }
+    to_limit(*r_.accumulation_time);
+  }
+
+  /// The limit of accumulating impacts (MATH.md §6): at t∞, every normal touching now with its
+  /// tangential rows whose velocity after the impacts shrinks (each at most the speed ratio times its
+  /// value one or two impacts before), q projected onto their gaps and qd M-orthogonally onto their rows.
+  void to_limit(const S& t_inf) {
+    const Snapshot<S> s = snap(r_.t, r_.x);
+    Mode Z;
+    for (auto k : touching(s).indices()) Z = Z.with(k);
+    const std::size_t n = r_.events.size();
+    const auto velocity_after = [&](std::size_t back, std::size_t i) {
+      const Event<S>& e = r_.events[n - 1 - back];
+      return abs_value(S(snap(e.t, State<S>{e.q, e.qd_plus}).velocity(i)));
+    };
+    for (std::size_t i = 0; i < K_.size(); ++i) {
+      if (K_.is_normal(i) || !Z.contains(K_.alpha(i))) continue;
+      const S now = velocity_after(0, i);
+      const S before = n >= 3 ? std::max(velocity_after(1, i), velocity_after(2, i)) : now;
+      if (Tolerance<S>::is_zero(now, s.velocity_scale(i)) || now <= speed_ratio_ * S(1.001) * before) Z = Z.with(i);
+    }
+    State<S> x = r_.x;
+    project_.onto(t_inf, input(t_inf), x, Z);
+    Candidate<S> c;
+    c.mode = Z;
+    ResetResult<S> R;
+    R.qd = x.qd;
+    r_.x.q = x.q;
+    r_.t = t_inf;  // the tail [t_n, t∞] holds the infinitely many impacts: no arc is recorded for it
+    instants_.clear();
+    last_kinetic_ = S(0);
+    record(EventCause::zeno_limit, std::nullopt, Case::non_impulsive, c, R);
+    // settle's loop goes on from here: the guard decides in the limit mode at t∞.
+  }
+};
+
+}  // namespace detail
+
+template <Model Mdl>
+Simulation<typename Mdl::Scalar> simulate(const Mdl& m, Mode I0, const State<typename Mdl::Scalar>& x0,
+                                          const InputFunction<typename Mdl::Scalar>& u,
+                                          const typename Mdl::Scalar& until,
+                                          const SimulationOptions<typename Mdl::Scalar>& options,
+                                          const typename Mdl::Scalar& t0) {
+  using S = typename Mdl::Scalar;
+  RBHD_THROW_UNLESS(!is_not_finite(until) && !is_not_finite(t0), "not_a_number", "until and t0 must be finite");
+  RBHD_THROW_UNLESS(t0 <= until, "usage", "until (" << to_string(until) << ") is before t0 (" << to_string(t0) << ")");
+  RBHD_THROW_UNLESS(options.tol >= S(0) && options.samples >= 1 && options.zeno_width > S(0), "usage",
+                    "options: tol ≥ 0, samples ≥ 1 and zeno_width > 0");
+  return detail::Execution<Mdl>(m, u, until, options).run(I0, x0, t0);
+}
+
+}  // namespace rbhd

@@ -1,0 +1,56 @@
+// rbhd — executions: locating events on a step's dense output (MATH.md §6; proofs/simulate_method.md (a)).
+//
+// Each step is cut into pieces; in each piece a watched function that is clearly below zero at the
+// end is located by TOMS 748 to the scalar's precision. A gap or sliding velocity whose derivative
+// goes from negative to positive inside a piece has its minimum located too; if it is below zero
+// there, the crossing before it is the event, so a dip below zero and back within one step (grazing)
+// is found although both ends are positive.
+#pragma once
+
+#include "rbhd/hybrid/simulate/watch.hpp"
+
+#include <boost/math/tools/toms748_solve.hpp>
+
+#include <limits>
+#include <optional>
+
+namespace rbhd::detail {
+
+/// A root of f in [a, b], f(a) > 0 ≥ f(b), to the scalar's precision; returns the end before it.
+template <class S, class F> S locate(F&& f, const S& a, const S& b, const S& fa, const S& fb) {
+  using boost::math::tools::eps_tolerance;
+  std::uintmax_t iterations = 200;
+  const auto bracket =
+      boost::math::tools::toms748_solve(f, a, b, fa, fb, eps_tolerance<S>(std::numeric_limits<S>::digits - 2), iterations);
+  return bracket.first;
+}
+
+/// The earliest crossing in a piece: its time and the watch.
+template <class S> struct Found {
+  S t;
+  std::size_t watch;
+};
+
+/// The earliest event in the piece [a, b], from the probes at its ends; `at(t)` probes the dense
+/// output at t.
+template <class S, class At>
+std::optional<Found<S>> scan(const At& at, const std::vector<Watch>& w, const Probe<S>& a, const Probe<S>& b) {
+  std::optional<Found<S>> best;
+  const auto value = [&](std::size_t i) { return [&, i](const S& t) { return S(at(t).g[i]); }; };
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    std::optional<S> t;
+    if (b.g[i] < -b.zero[i]) {  // clearly below zero at b
+      t = a.g[i] > S(0) ? locate(value(i), a.t, b.t, a.g[i], b.g[i]) : a.t;
+    } else if (has_derivative(w[i]) && a.g[i] > S(0) && a.dg[i] < S(0) && b.dg[i] > S(0)) {
+      // A minimum inside the piece, where the derivative vanishes: below zero there → a crossing
+      // before it, which end-point signs alone would miss (grazing).
+      const S tm = locate([&](const S& t) { return S(-at(t).dg[i]); }, a.t, b.t, S(-a.dg[i]), S(-b.dg[i]));
+      const Probe<S> pm = at(tm);
+      if (pm.g[i] < -pm.zero[i]) t = locate(value(i), a.t, tm, a.g[i], pm.g[i]);
+    }
+    if (t && (!best || *t < best->t)) best = Found<S>{*t, i};
+  }
+  return best;
+}
+
+}  // namespace rbhd::detail

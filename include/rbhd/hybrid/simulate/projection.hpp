@@ -1,0 +1,94 @@
+// rbhd — executions: the projection onto the constraint manifold of a mode (MATH.md §6), the drift
+// correction after a step and the snap of every state a guard, an event or a domain test reads.
+//
+// q is moved by Newton steps along M⁻¹A_Zᵀ onto {a_Z(q) = 0}, and qd M-orthogonally onto ker A_Z (the
+// reset (9) into Z itself). Residuals are read with the snapshot's zero floor (the run's scales), so
+// "to the scalar's precision" means: until the residual is zero with a factor 4 to spare.
+#pragma once
+
+#include "rbhd/model/model.hpp"
+#include "rbhd/solve/linear.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace rbhd::detail {
+
+template <Model Mdl> struct Projector {
+  using S = typename Mdl::Scalar;
+  const Mdl& m;
+  ZeroFloor<S> floor;
+
+  static S size_of(const Vec<S>& v) { return v.size() ? max_abs<S>(Mat<S>(v)) : S(0); }
+
+  Snapshot<S> snap(const S& t, const Vec<S>& u, const State<S>& x) const {
+    Snapshot<S> s = snapshot(m, x, Input<S>{t, u});
+    s.floor = floor;
+    return s;
+  }
+
+  /// One correction δ = M⁻¹ A_Zᵀ y with (A_Z M⁻¹ A_Zᵀ) y = r; empty if r is not in the range.
+  static std::optional<Vec<S>> correction(const Snapshot<S>& s, const std::vector<Eigen::Index>& Z, const Vec<S>& r) {
+    Mat<S> A(static_cast<Eigen::Index>(Z.size()), s.n());
+    for (std::size_t k = 0; k < Z.size(); ++k) A.row(static_cast<Eigen::Index>(k)) = s.A.row(Z[k]);
+    const Mat<S> W = A * s.Minv * A.transpose();
+    const auto y = solve_affine<S>(W, r);
+    if (!y.consistent) return std::nullopt;
+    return Vec<S>(s.Minv * A.transpose() * y.particular);
+  }
+
+  /// q onto a_Z(q) = 0 (Z's normals). `allowed`: residuals up to it are left alone (the drift test
+  /// after a step allows the integration tolerance). Returns whether q moved.
+  bool position(const S& t, const Vec<S>& u, State<S>& x, Mode Z, const S& allowed = S(0)) const {
+    std::vector<Eigen::Index> rows;
+    for (auto k : Z.indices())
+      if (m.constraints().is_normal(k)) rows.push_back(static_cast<Eigen::Index>(k));
+    bool moved = false;
+    for (int iteration = 0; iteration < 8 && !rows.empty(); ++iteration) {
+      const Snapshot<S> s = snap(t, u, x);
+      Vec<S> r(static_cast<Eigen::Index>(rows.size()));
+      bool zero = true;
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        const auto row = static_cast<std::size_t>(rows[k]);
+        r[static_cast<Eigen::Index>(k)] = s.gap[rows[k]];
+        if (!Tolerance<S>::is_zero(S(s.gap[rows[k]] * S(4)), s.gap_scale(row)) && abs_value(S(s.gap[rows[k]])) > allowed)
+          zero = false;
+      }
+      if (zero) break;
+      const auto d = correction(s, rows, r);
+      if (!d) break;
+      x.q -= *d;
+      moved = true;
+    }
+    return moved;
+  }
+
+  /// qd onto ker A_Z (every row of Z). Returns whether qd moved.
+  bool velocity(const S& t, const Vec<S>& u, State<S>& x, Mode Z, const S& allowed = S(0)) const {
+    if (Z.empty()) return false;
+    std::vector<Eigen::Index> rows;
+    for (auto k : Z.indices()) rows.push_back(static_cast<Eigen::Index>(k));
+    const Snapshot<S> s = snap(t, u, x);
+    Vec<S> r(static_cast<Eigen::Index>(rows.size()));
+    bool zero = true;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const auto kk = static_cast<Eigen::Index>(k);
+      r[kk] = s.velocity(static_cast<std::size_t>(rows[k]));
+      if (!Tolerance<S>::is_zero(S(r[kk] * S(4)), s.velocity_scale(static_cast<std::size_t>(rows[k]))) && abs_value(S(r[kk])) > allowed)
+        zero = false;
+    }
+    if (zero) return false;
+    const auto d = correction(s, rows, r);
+    if (!d) return false;
+    x.qd -= *d;
+    return true;
+  }
+
+  /// Both, to the scalar's precision: what every guard, event and domain test of a run reads.
+  void onto(const S& t, const Vec<S>& u, State<S>& x, Mode Z) const {
+    position(t, u, x, Z);
+    velocity(t, u, x, Z);
+  }
+};
+
+}  // namespace rbhd::detail
