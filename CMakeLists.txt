@@ -72,6 +72,11 @@ target_compile_options(rbhd_bench PRIVATE ${RBHD_WARNINGS})
 add_executable(rbhd_simulate_bench bench/simulate.cpp)
 target_link_libraries(rbhd_simulate_bench PRIVATE rbhd_io)
 target_compile_options(rbhd_simulate_bench PRIVATE ${RBHD_WARNINGS})
+# ./build/rbhd_battery examples/models — the battery of ordinary scenes, run and checked (tests/battery.hpp)
+add_executable(rbhd_battery bench/battery.cpp tests/battery.cpp)
+target_include_directories(rbhd_battery PRIVATE tests)
+target_link_libraries(rbhd_battery PRIVATE rbhd_io CLI11::CLI11)
+target_compile_options(rbhd_battery PRIVATE ${RBHD_WARNINGS})
 
 # The chapter walkthrough (README's main command).
 add_executable(chapter_walkthrough examples/01_chapter_walkthrough.cpp)

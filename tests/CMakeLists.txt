@@ -36,6 +36,13 @@ target_compile_options(rbhd_io_tests PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_io_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=2000 seed=20261213")
 
+# The fast subset of the battery of ordinary scenes (battery.hpp); the whole battery is rbhd_battery.
+add_executable(rbhd_battery_tests test_battery.cpp battery.cpp)
+target_link_libraries(rbhd_battery_tests PRIVATE rbhd_testing rbhd_io)
+target_compile_definitions(rbhd_battery_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
+target_compile_options(rbhd_battery_tests PRIVATE ${RBHD_WARNINGS})
+gtest_discover_tests(rbhd_battery_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
 # The walkthrough runs as a test, and the packaging test builds a consumer of the installed tree.
 add_test(NAME walkthrough COMMAND chapter_walkthrough)
 set_tests_properties(walkthrough PROPERTIES PASS_REGULAR_EXPRESSION "Practice problem 2")
