@@ -264,12 +264,14 @@ std::vector<Scene> generate(std::uint64_t seed) {
   const std::vector<std::string> mp100s{"1e-40", "1e-60", "1e-80", "1e-90", "0"};
   std::vector<Scene> all;
   Draw d(seed);
+  std::map<std::string, std::size_t> used;  // scenes of each scalar so far: the tolerances cycle over them all
   for (const auto& f : makers()) {
     const auto add = [&](const std::string& scalar, int count, const std::vector<std::string>& tols, double until_scale, bool brief) {
       for (int k = 0; k < count; ++k) {
+        const std::string& tol = tols[used[scalar]++ % tols.size()];
         // mp scenes: variants drawn among the double ones (aspect, μ and kind come from the variant).
         const int variant = brief ? static_cast<int>(d.integer(0, f.doubles - 1)) : k;
-        Scene s = f.make(d, variant, Budget{scalar, until_scale, brief, tols[static_cast<std::size_t>(k) % tols.size()]});
+        Scene s = f.make(d, variant, Budget{scalar, until_scale, brief, tol});
         s.index = all.size();
         all.push_back(std::move(s));
       }

@@ -15,17 +15,24 @@
 #include <set>
 
 namespace rbhd::battery {
+
+/// A scene in gtest's messages: its name, not its bytes.
+void PrintTo(const Scene& s, std::ostream* os) { *os << s.name(); }
+
 namespace {
 
-/// Every fifth double scene (every family, every tolerance) and the first mp50 scene of each family.
+/// Every fifth double scene (every family, every tolerance) and, of each family, the mp50 scene with
+/// the loosest tolerance (the tight ones take seconds each: they are the benchmark's).
 std::vector<Scene> subset() {
   std::vector<Scene> s;
-  std::set<std::string> mp50;
+  std::map<std::string, Scene> mp50;
+  const auto tol = [](const Scene& x) { return x.tol == "0" ? 1e-40 : std::stod(x.tol); };
   std::size_t doubles = 0;
   for (const Scene& x : generate()) {
     if (x.scalar == "double" && doubles++ % 5 == 0) s.push_back(x);
-    if (x.scalar == "mp50" && mp50.insert(x.family).second) s.push_back(x);
+    if (x.scalar == "mp50" && (!mp50.count(x.family) || tol(x) > tol(mp50.at(x.family)))) mp50[x.family] = x;
   }
+  for (const auto& [family, x] : mp50) s.push_back(x);
   return s;
 }
 
@@ -42,6 +49,24 @@ TEST_P(Battery, EndsMeaningfullyWithoutEnergyGainPenetrationOrDependenceOnUntil)
 INSTANTIATE_TEST_SUITE_P(Scenes, Battery, ::testing::ValuesIn(subset()), [](const ::testing::TestParamInfo<Scene>& i) {
   return i.param.family + "_" + std::to_string(i.param.index) + "_" + i.param.scalar;
 });
+
+// The recheck of check 1 at work: the rod sliding on A towards −x at tan θ = 2 with μ = 2 > 4/3 is
+// Painlevé's inconsistent case — no mode of the guard at the start — and the guard in mp100 at that
+// state, asked again, agrees; the stop passes every check.
+TEST(BatteryChecker, ConfirmsAPainleveStopWithTheGuardInMp100) {
+  Scene s;
+  s.family = "rod";
+  s.model = "rod.json";
+  s.params = {{"mu", "2"}};
+  s.mode = {"A"};
+  s.q = {"0", "0.4472135954999579", "1.1071487177940904"};  // y = l sin θ, θ = atan 2
+  s.qd = {"-1", "0", "0"};
+  s.until = "0.5";
+  s.scalar = "double";
+  const Outcome o = run(s, RBHD_MODELS);
+  EXPECT_EQ(o.status, "no_admissible_mode") << o.message;
+  for (const auto& f : o.failures) ADD_FAILURE() << f.check << ": " << f.reason;
+}
 
 TEST(BatteryModels, EveryNewModelFileChecksValid) {
   for (const char* file : {"box.json", "rod.json", "double_pendulum_wall.json", "disk.json", "vgroove.json"}) {
