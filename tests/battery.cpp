@@ -306,11 +306,8 @@ std::string Scene::name() const {
 
 namespace {
 
-template <class S> S default_tolerance() {
-  if constexpr (std::is_same_v<S, double>) return 1e-12;
-  else if constexpr (std::is_same_v<S, mp50>) return S("1e-40");
-  else return S("1e-80");
-}
+/// The tolerance a run uses when the scene gives none: the simulator's own default.
+template <class S> S default_tolerance() { return detail::default_simulation_tolerance<S>(); }
 
 template <class S> Vec<S> parse_vector(const std::vector<std::string>& texts) {
   Vec<S> v(static_cast<Eigen::Index>(texts.size()));
