@@ -18,6 +18,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+find_package(simdjson 3.0 REQUIRED)  # libsimdjson-dev: the oracle's fast reader of request lines
 
 # Warnings: project code only. Third-party headers (Eigen, Boost, RapidCheck, GoogleTest) come in as
 # SYSTEM headers, so their own warnings are silent. The exception list, for warnings GCC 12 raises in
@@ -55,9 +56,12 @@ if(RBHD_CHECKED)
 endif()
 
 # Model files, the JSON-lines oracle and the command line `rbhd` (docs/model-format.md, docs/protocol.md).
-add_library(rbhd_io src/model_file.cpp src/oracle.cpp src/plot.cpp src/svg.cpp src/simulate_expression.cpp)
+add_library(rbhd_io src/model_file.cpp src/oracle/oracle.cpp src/oracle/codec_read.cpp src/oracle/codec_write.cpp
+  src/oracle/op_modes.cpp src/oracle/op_state.cpp src/oracle/op_simulate.cpp src/model_check.cpp
+  src/plot.cpp src/svg.cpp src/simulate_expression.cpp)
 add_library(rbhd::rbhd_io ALIAS rbhd_io)
-target_link_libraries(rbhd_io PUBLIC rbhd nlohmann_json::nlohmann_json)
+target_include_directories(rbhd_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(rbhd_io PUBLIC rbhd nlohmann_json::nlohmann_json PRIVATE simdjson::simdjson)
 target_compile_options(rbhd_io PRIVATE ${RBHD_WARNINGS})
 add_executable(rbhd_cli src/cli/main.cpp)
 set_target_properties(rbhd_cli PROPERTIES OUTPUT_NAME rbhd)
@@ -68,6 +72,9 @@ target_compile_options(rbhd_cli PRIVATE ${RBHD_WARNINGS})
 add_executable(rbhd_bench bench/throughput.cpp)
 target_link_libraries(rbhd_bench PRIVATE rbhd_io)
 target_compile_options(rbhd_bench PRIVATE ${RBHD_WARNINGS})
+# ./build/rbhd_guard_mix > guards_mix.jsonl — a seeded realistic mix of guard requests for `rbhd query`
+add_executable(rbhd_guard_mix bench/guard_mix.cpp)
+target_compile_options(rbhd_guard_mix PRIVATE ${RBHD_WARNINGS})
 # ./build/rbhd_simulate_bench examples/models — accuracy and time of executions against closed forms
 add_executable(rbhd_simulate_bench bench/simulate.cpp)
 target_link_libraries(rbhd_simulate_bench PRIVATE rbhd_io)

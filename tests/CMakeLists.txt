@@ -79,9 +79,13 @@ rbhd_cli_test(simulate_outside "simulate ${chapter} --mode 1 --q 0,0 --qd 0,0 --
 # are compiled instrumented into this executable (the linker then takes no copy of them from the
 # archives); the component and simulate instantiations come from the plain librbhd and librbhd_io (instrumenting them too is the full sanitizer build, README). Bounded: 2000 cases each.
 if(NOT RBHD_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(oracle_sources oracle/oracle.cpp oracle/codec_read.cpp oracle/codec_write.cpp oracle/op_modes.cpp oracle/op_state.cpp
+    oracle/op_simulate.cpp model_check.cpp)
+  list(TRANSFORM oracle_sources PREPEND ${PROJECT_SOURCE_DIR}/src/)
   add_executable(rbhd_fuzz_asan fuzz_io.cpp
-    ${PROJECT_SOURCE_DIR}/src/model_file.cpp ${PROJECT_SOURCE_DIR}/src/expression.cpp ${PROJECT_SOURCE_DIR}/src/oracle.cpp)
-  target_link_libraries(rbhd_fuzz_asan PRIVATE rbhd_io rbhd nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
+    ${PROJECT_SOURCE_DIR}/src/model_file.cpp ${PROJECT_SOURCE_DIR}/src/expression.cpp ${oracle_sources})
+  target_include_directories(rbhd_fuzz_asan PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(rbhd_fuzz_asan PRIVATE rbhd_io rbhd nlohmann_json::nlohmann_json simdjson::simdjson GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
   # Eigen frees with plain free() unless it sees __SANITIZE_ADDRESS__, when it over-allocates and
   # offsets; the plain libraries and this executable must agree, so tell Eigen malloc is aligned
   # (glibc's and ASan's malloc both return 16-byte aligned blocks on x86-64).

@@ -64,7 +64,7 @@ RC_GTEST_PROP(Fuzz, QueryLinesAlwaysGetOneAnswer, ()) {
   const auto a = oracle.answer_line(line);  // must not throw
   std::string text;
   oracle.answer_text(line, text);  // the query path: byte for byte the same answer
-  RC_ASSERT(text == a.dump());
+  RC_ASSERT(text == json_text(a));
   RC_ASSERT(a.is_object());
   RC_ASSERT(a["ok"].is_boolean());
   if (!a["ok"].get<bool>()) RC_CLASSIFY(true, a["error"]["code"].get<std::string>());

@@ -8,6 +8,9 @@
 #include "rbhd/io/oracle.hpp"
 #include "rbhd/io/plot.hpp"
 
+#include <cmath>
+#include <cstring>
+#include <random>
 #include <sstream>
 
 namespace rbhd::testing {
@@ -421,8 +424,9 @@ TEST(Oracle, SimulateCsvAndSvg) {
 }
 
 TEST(Oracle, AnswerTextIsTheAnswerLineDumped) {
-  // answer_text reads guard requests in double and writes their answers without JSON trees; every
-  // line must get byte for byte answer_line(line).dump(): answers, errors, other ops, odd JSON.
+  // answer_text reads flat request lines with simdjson and writes their answers without JSON trees;
+  // every line must get byte for byte the codec's text of answer_line(line): answers of every op and
+  // scalar, errors, odd JSON.
   Oracle chapter(load_model(model_path("chapter.json"))), floor(load_model(model_path("floor_friction.json")));
   std::vector<std::string> lines = {
       R"({"op":"guard","mode":["1"],"q":[-1,1],"qd":[-5,0]})",
@@ -458,6 +462,30 @@ TEST(Oracle, AnswerTextIsTheAnswerLineDumped) {
       R"({"op":"guard","mode":[],"q":[1e400,0],"qd":[0,0]})",  // out of range for json::parse too
       R"({"op":"guard","mode":["1"],"q":[-1,1],"qd":[-5,0],"max_trend_order":0})",
       R"({"op":"guard","mode":["1"],"q":[-1,1],"qd":[-5,0],"max_trend_order":"x"})",
+      R"({"op":"guard","mode":["1"],"q":[-1,1],"qd":[-5,0]}  )",
+      R"({"op":"guard","mode":["1"],"q":[-1,1],"qd":[-5,0],"id":"a\"b\u0001\u00e9"})",
+      R"({"op":"guard","mode":["1"],"q":[-1,1],"qd":[-5,0],"id":[1]})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1,1],"id":"x","id":"y"})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1,1],"u":[0,tru]})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1,1],"x":{"a":nul}})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1,1],"x":"\ud800"})",
+      R"({"op":"guard","mode":[],"q":[0,0],"qd":[1e-5,-0.0001],"t":0.1,"scalar":"mp50"})",
+      R"({"op":"flow","mode":[],"q":[0,0],"qd":[1,1],"u":["1/3",-1],"t":"1/2","scalar":"rational","id":2})",
+      R"({"op":"flow","mode":["1"],"q":[0,1],"qd":[1,0],"u":[0,-1],"slip":{}})",
+      R"({"op":"domain","mode":["1"],"q":[0,1.5],"qd":[1,1]})",
+      R"({"op":"domain","mode":["1","2"],"q":[2,1],"qd":[0,0],"scalar":"mp100"})",
+      R"({"op":"reset","from":["1"],"to":["1","4"],"q":[-1,1],"qd":[-5,0],"scalar":"rational"})",
+      R"({"op":"reset","from":[],"to":["1"],"q":[0,1],"qd":[1,2]})",
+      R"({"op":"modes"})",
+      R"({"op":"modes","scalar":"rational","id":1e300})",
+      R"({"op":"transitions","id":-0})",
+      R"({"op":"achievable","u":[0,-1]})",
+      R"({"op":"check"})",
+      R"({"op":"simulate","mode":[],"q":[0,0],"qd":[1,0],"u":[0,-10],"until":20})",
+      R"({"op":"simulate","mode":[],"q":[0,0],"qd":[1,0],"u":[0,-10],"until":"3/2","trajectory":true,"output_step":0.25})",
+      R"({"op":"simulate","mode":[],"q":[0,0],"qd":[1,0],"until":1,"samples":2.5})",
+      R"({"op":"simulate","mode":[],"q":[0,0],"qd":[1,0],"until":-1})",
+      R"({"op":"simulate","mode":[],"q":[0,0],"qd":[1,0],"until":1,"scalar":"rational"})",
       "{not json"};
   for (int x = -2; x <= 2; ++x)
     for (int y = -1; y <= 1; ++y)
@@ -470,15 +498,52 @@ TEST(Oracle, AnswerTextIsTheAnswerLineDumped) {
       for (const char* u : {"[0,-1]", "[1,-1]", "[0.5,-1]", "[-3,-4]", "[1,1]"})
         lines.push_back(R"({"op":"guard","mode":)" + std::string(mode) + R"(,"q":[0,0],"qd":)" + qd + R"(,"u":)" + u + "}");
   int answered = 0;
+  for (const char* slip : {"{}", R"({"slide":1})", R"({"slide":-1})", R"({"slide":2})", R"({"floor":1})", R"({"slide":1.0})"})
+    lines.push_back(R"({"op":"flow","mode":["floor","slide"],"q":[0,0],"qd":[1,0],"u":[0,-1],"slip":)" + std::string(slip) + "}");
   for (Oracle* o : {&chapter, &floor})
     for (const auto& line : lines) {
       std::string text = "before:";
       o->answer_text(line, text);
       const json a = o->answer_line(line);
-      EXPECT_EQ(text, "before:" + a.dump()) << line;
+      EXPECT_EQ(text, "before:" + json_text(a)) << line;  // the codec's text of the general way's answer
+      EXPECT_EQ(json::parse(text.substr(7)), a) << line;   // the same values
       answered += a["ok"].get<bool>() && a.contains("admissible");
     }
   EXPECT_GT(answered, 100);  // many guard answers, not only errors
+}
+
+TEST(Oracle, JsonTextIsDumpsLayoutWithShortestDigits) {
+  // Doubles: std::to_chars's shortest digits that read back, in nlohmann::json::dump's layout; the
+  // text is dump's except where its Grisu2 gives a longer or less close string.
+  for (double x : {0.0, -0.0, 1.0, -2.5, 100.0, 1e15, 1e16, 123456789012345.6, 0.001, 0.0001, 1e-5, 1.5e-7, 1e300, 5e-324,
+                   0.1, 1.0 / 3, -9.81})
+    EXPECT_EQ(json_text(json(x)), json(x).dump()) << x;
+  EXPECT_EQ(json_text(json(std::nan(""))), "null");
+  std::mt19937_64 g(20261215);
+  int differ = 0, tried = 0;
+  for (int i = 0; i < 200000; ++i) {
+    double x;
+    const std::uint64_t bits = g();
+    if (i % 2) std::memcpy(&x, &bits, sizeof x);
+    else x = std::ldexp(static_cast<double>(bits >> 11), -53) * 20 - 10;  // values of the size states have
+    if (!std::isfinite(x)) continue;
+    ++tried;
+    const std::string ours = json_text(json(x)), dump = json(x).dump();
+    ASSERT_EQ(json::parse(ours).get<double>(), x) << ours;  // reads back to x
+    ASSERT_LE(ours.size(), dump.size()) << ours << " vs " << dump;
+    const auto e = ours.find('e'), f = dump.find('e');
+    ASSERT_EQ(e == std::string::npos, f == std::string::npos) << ours << " vs " << dump;  // the same layout
+    if (e != std::string::npos) {
+      ASSERT_EQ(ours.substr(e), dump.substr(f)) << ours << " vs " << dump;
+    }
+    differ += ours != dump;
+  }
+  EXPECT_LT(differ, tried / 200) << differ << " of " << tried;  // about 0.1%
+  // Strings: escaped as dump escapes them; integers as they are.
+  for (const json& j : {json("a\"b\\c\x01\x1f\x7f\n\t\r\b\f é ∂"), json(-3), json(18446744073709551615ull), json::array(),
+                        json::object(), json{{"b", 1}, {"a", {1.5, nullptr, true}}}})
+    EXPECT_EQ(json_text(j), j.dump());
+  EXPECT_EQ(json_text(json("bad \xff byte")), "\"bad \xef\xbf\xbd byte\"");  // where dump would throw
 }
 
 }  // namespace

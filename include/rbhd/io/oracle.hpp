@@ -5,6 +5,7 @@
 #include "rbhd/io/model_file.hpp"
 
 #include <memory>
+#include <string>
 #include <nlohmann/json.hpp>
 
 namespace rbhd {
@@ -22,9 +23,10 @@ class Oracle {
   nlohmann::json answer(const nlohmann::json& request);
   /// The same for one line of text (a malformed line is a parse_error answer).
   nlohmann::json answer_line(const std::string& line);
-  /// The same as JSON text appended to `out` (no newline), byte for byte answer_line(line).dump().
-  /// A guard request in double is read and written without building JSON trees (the hot path of
-  /// `rbhd query`); every other line, and every error, goes through answer_line.
+  /// The same as JSON text appended to `out` (no newline), byte for byte json_text(answer_line(line)).
+  /// A request line that is a flat JSON object is read by simdjson On-Demand and its answer written
+  /// directly, without JSON trees (the hot path of `rbhd query`); every other line, and every error,
+  /// goes through answer_line.
   void answer_text(const std::string& line, std::string& out);
 
   const ModelSpec& spec() const;
@@ -33,6 +35,11 @@ class Oracle {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// A JSON value as the oracle writes it (answer_text, `rbhd query`): nlohmann::json::dump's layout,
+/// with doubles as the shortest text that reads back to them (std::to_chars) — dump's own digits
+/// except where its Grisu2 gives a longer or less close string (about 0.1% of doubles).
+std::string json_text(const nlohmann::json& value);
 
 /// Whether an error code means "this query could not be answered" (exit code 1) rather than a usage
 /// or model error (exit code 2).

@@ -1,0 +1,97 @@
+// Model validation, the oracle's `check` op: M symmetric positive definite at sample configurations
+// (q = 0 and the corners and centre of the configuration box), derived Jacobians against central
+// differences in mp100, and the polyhedral structure.
+#include "oracle/context.hpp"
+
+#include <algorithm>
+
+namespace rbhd::oracle {
+
+namespace {
+
+struct Problem {
+  std::string code, message;
+};
+
+/// The configurations where the model is checked.
+template <class S> std::vector<Vec<S>> samples(const ModelSpec& spec, std::vector<Problem>& problems) {
+  std::vector<Vec<S>> samples{Vec<S>::Zero(spec.n())};
+  if (spec.configuration_box.empty()) return samples;
+  Vec<S> lo = Vec<S>::Zero(spec.n()), hi = lo;
+  for (Eigen::Index i = 0; i < spec.n(); ++i) {
+    const std::string& name = spec.coordinates[static_cast<std::size_t>(i)];
+    auto it = spec.configuration_box.find(name);
+    if (it == spec.configuration_box.end()) continue;
+    lo[i] = parse_scalar<S>(it->second.first);
+    hi[i] = parse_scalar<S>(it->second.second);
+    if (!(lo[i] < hi[i])) problems.push_back({"model_invalid", "configuration_box." + name + " is empty"});
+  }
+  samples.push_back((lo + hi) / S(2));
+  for (std::uint64_t c = 0; c < (std::uint64_t{1} << std::min<Eigen::Index>(spec.n(), 10)); ++c) {
+    Vec<S> q(spec.n());
+    for (Eigen::Index i = 0; i < spec.n(); ++i) q[i] = ((c >> i) & 1u) ? hi[i] : lo[i];
+    samples.push_back(q);
+  }
+  return samples;
+}
+
+}  // namespace
+
+template <class S, class W> void check_op(const ModelSpec& spec, W& w) {
+  std::vector<Problem> problems;
+  const std::vector<Vec<S>> at = samples<S>(spec, problems);
+  const ExpressionModel<S> e(spec);
+  for (const auto& q : at) {
+    if (is_symmetric_positive_definite<S>(e.mass(q))) continue;
+    std::string where;
+    for (Eigen::Index i = 0; i < q.size(); ++i) where += (i ? ", " : "") + to_string<S>(q[i]);
+    problems.push_back({"model_invalid", "mass matrix is not symmetric positive definite at q = (" + where + ")"});
+  }
+  // Derived Jacobians ∂a_k/∂q against central differences in mp100 (h = 1e-30: error O(h²)).
+  const ExpressionModel<mp100> hi(spec);
+  const mp100 h("1e-30"), tolerance("1e-40");
+  for (const auto& q : at) {
+    const Vec<mp100> x = vec_cast<mp100>(q);
+    Mat<mp100> A;
+    try {
+      A = hi.rows(x);
+    } catch (const Error& err) {
+      problems.push_back({err.code(), err.what()});
+      continue;
+    }
+    for (Eigen::Index j = 0; j < x.size(); ++j) {
+      Vec<mp100> step = Vec<mp100>::Zero(x.size());
+      step[j] = h;
+      const Vec<mp100> fd = (hi.gaps(Vec<mp100>(x + step)) - hi.gaps(Vec<mp100>(x - step))) / (2 * h);
+      for (std::size_t k = 0; k < spec.K.size(); ++k) {
+        const auto kk = static_cast<Eigen::Index>(k);
+        if (spec.K.is_normal(k) && abs(A(kk, j) - fd[kk]) > tolerance * (1 + abs(fd[kk])))
+          problems.push_back({"model_invalid", "gap of '" + spec.K[k].name + "': ∂/∂" + spec.coordinates[static_cast<std::size_t>(j)] +
+                                                   " by AD differs from central differences at a sample point"});
+      }
+    }
+  }
+  w.begin_object();
+  w.key("polyhedral"), w.boolean(spec.polyhedral());
+  w.key("problems"), w.begin_array();
+  for (const auto& p : problems) {
+    w.begin_object();
+    w.key("code"), w.string(p.code);
+    w.key("message"), w.string(p.message);
+    w.end_object();
+  }
+  w.end_array();
+  w.key("valid"), w.boolean(problems.empty());
+  w.end_object();
+}
+
+#define RBHD_CHECK_OP(S)                                   \
+  template void check_op<S, TreeWriter>(const ModelSpec&, TreeWriter&); \
+  template void check_op<S, TextWriter>(const ModelSpec&, TextWriter&);
+RBHD_CHECK_OP(double)
+RBHD_CHECK_OP(mp50)
+RBHD_CHECK_OP(mp100)
+RBHD_CHECK_OP(rational)
+#undef RBHD_CHECK_OP
+
+}  // namespace rbhd::oracle

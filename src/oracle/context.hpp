@@ -1,0 +1,84 @@
+// What the oracle's ops share: the model spec, its models in each scalar (built on first use), the
+// witness search of a nonlinear model's modes, and K's names for the writers. Each op reads its
+// request from R (JsonRequest or FastRequest) and writes its answer to W (TreeWriter or TextWriter),
+// src/oracle/codec.hpp; the dispatch is src/oracle/oracle.cpp.
+#pragma once
+
+#include "oracle/codec.hpp"
+
+#include "rbhd/io/expression_model.hpp"
+#include "rbhd/rbhd.hpp"
+#include "rbhd/solve/witness.hpp"
+
+#include <optional>
+#include <string_view>
+#include <tuple>
+
+namespace rbhd::oracle {
+
+template <class S> struct Models {
+  std::optional<PolyhedralModel<S>> polyhedral;
+  std::optional<ExpressionModel<S>> expressions;
+  std::optional<ModeSet<S>> modes;
+};
+
+struct Context {
+  explicit Context(ModelSpec s) : spec(std::move(s)), names(spec.K) {}
+  ModelSpec spec;
+  Names names;
+  FastRequest fast;  // answer_text's reader, reused between lines
+  std::optional<SearchedModes<double>> searched;
+  std::tuple<Models<double>, Models<mp50>, Models<mp100>, Models<rational>> models;
+
+  template <class S> Models<S>& get() {
+    Models<S>& m = std::get<Models<S>>(models);
+    if (!m.polyhedral && !m.expressions) {
+      if (spec.polyhedral()) m.polyhedral.emplace(polyhedral_model<S>(spec));
+      else m.expressions.emplace(spec);
+    }
+    return m;
+  }
+  template <class S> const PolyhedralModel<S>& polyhedral(std::string_view op) {
+    Models<S>& m = get<S>();
+    RBHD_THROW_UNLESS(m.polyhedral.has_value(), "not_supported",
+                      op << ": this model is not polyhedral (its mass, gaps or forces vary with the state)");
+    return *m.polyhedral;
+  }
+  /// Calls f(model) with the model of S, polyhedral or not.
+  template <class S, class F> decltype(auto) with_model(F&& f) {
+    Models<S>& m = get<S>();
+    return m.polyhedral ? f(*m.polyhedral) : f(*m.expressions);
+  }
+  /// 𝒥 of a nonlinear model by the witness search over its configuration box (rbhd/solve/witness.hpp).
+  const SearchedModes<double>& search();
+
+  /// A request's state (q, qd) and input (t, u).
+  template <class S, class R> State<S> state(const R& r) const {
+    return State<S>{r.template vector<S>("q", spec.n(), false), r.template vector<S>("qd", spec.n(), false)};
+  }
+  template <class S, class R> Input<S> input(const R& r) const {
+    Input<S> in;
+    if (r.has("t")) in.t = r.template scalar<S>("t");
+    in.u = r.template vector<S>("u", spec.p(), true);
+    return in;
+  }
+};
+
+// The ops: each writes the object of its answer fields (the dispatch adds "ok" and "id").
+template <class S, class R, class W> void modes_op(Context& c, std::string_view op, const R& r, W& w);  // modes, transitions
+template <class S, class R, class W> void achievable_op(Context& c, const R& r, W& w);
+template <class S, class R, class W> void domain_op(Context& c, const R& r, W& w);
+template <class S, class R, class W> void flow_op(Context& c, const R& r, W& w);
+template <class S, class R, class W> void reset_op(Context& c, const R& r, W& w);
+template <class S, class R, class W> void guard_op(Context& c, const R& r, W& w);
+template <class S, class R, class W> void simulate_op(Context& c, const R& r, W& w);
+/// Model validation (src/model_check.cpp).
+template <class S, class W> void check_op(const ModelSpec& spec, W& w);
+
+/// Instantiates op(S, R, W) for every scalar with the two (reader, writer) pairs the oracle uses.
+#define RBHD_ORACLE_OP(op, S)                                                                        \
+  template void op<S, JsonRequest, TreeWriter>(Context&, const JsonRequest&, TreeWriter&);         \
+  template void op<S, FastRequest, TextWriter>(Context&, const FastRequest&, TextWriter&);
+#define RBHD_ORACLE_OPS(op) RBHD_ORACLE_OP(op, double) RBHD_ORACLE_OP(op, mp50) RBHD_ORACLE_OP(op, mp100) RBHD_ORACLE_OP(op, rational)
+
+}  // namespace rbhd::oracle

@@ -1,0 +1,111 @@
+// The ops on the whole model: modes 𝒥 (1), transitions Γ (2) and achievable Γ̃ — exact for
+// polyhedral models, by the witness search of rbhd/solve/witness.hpp otherwise ("exact": false).
+#include "oracle/context.hpp"
+
+namespace rbhd::oracle {
+
+template <class S, class R, class W> void modes_op(Context& c, std::string_view op, const R&, W& w) {
+  const ConstraintSet& K = c.spec.K;
+  std::vector<Mode> list;
+  const ModeSet<S>* exact = nullptr;       // polyhedral: 𝒥 with Farkas certificates
+  const SearchedModes<double>* searched = nullptr;  // otherwise: the witness search
+  if (c.spec.polyhedral()) {
+    Models<S>& m = c.get<S>();
+    if (!m.modes) m.modes = modes(c.polyhedral<S>(op));
+    exact = &*m.modes;
+    for (const auto& x : exact->modes) list.push_back(x.mode);
+  } else {
+    searched = &c.search();
+    for (const auto& x : searched->modes) list.push_back(x.first);
+  }
+  const auto mode = [&](Mode I, const Vec<S>& q) {
+    w.begin_object();
+    w.key("label"), w.string(K.label(I));
+    w.key("mode"), names(w, I);
+    w.key("witness"), w.begin_object(), w.key("q"), numbers(w, q), w.end_object();
+    w.end_object();
+  };
+  w.begin_object();
+  if (op == "modes") {
+    w.key("count"), w.unsigned_integer(list.size());
+    w.key("exact"), w.boolean(exact && exact->exact);
+    w.key("excluded"), w.begin_array();
+    if (exact) {
+      for (const auto& e : exact->excluded) {
+        w.begin_object();
+        w.key("farkas"), numbers(w, e.farkas);
+        w.key("normals"), names(w, e.normals);
+        w.end_object();
+      }
+    } else {
+      for (Mode N : searched->no_witness_found) {
+        w.begin_object();
+        w.key("normals"), names(w, N);
+        w.key("reason"), w.string("no witness found");
+        w.end_object();
+      }
+    }
+    w.end_array();
+    w.key("modes"), w.begin_array();
+    if (exact)
+      for (const auto& x : exact->modes) mode(x.mode, x.q);
+    else
+      for (const auto& [I, q] : searched->modes) mode(I, vec_cast<S>(q));
+    w.end_array();
+  } else {
+    const auto G = transitions(list);
+    w.key("count"), w.unsigned_integer(G.size());
+    w.key("exact"), w.boolean(exact && exact->exact);
+    w.key("transitions"), w.begin_array();
+    for (const auto& t : G) {
+      w.begin_object();
+      w.key("from"), names(w, t.from);
+      w.key("to"), names(w, t.to);
+      w.end_object();
+    }
+    w.end_array();
+  }
+  w.end_object();
+}
+
+template <class S, class R, class W> void achievable_op(Context& c, const R& r, W& w) {
+  AchievableSet<S> A;
+  if (c.spec.polyhedral()) {
+    const Input<S> in = c.input<S>(r);
+    A = achievable(c.polyhedral<S>("achievable"), in);
+  } else {  // a lower bound, by the guard at searched states (rbhd/solve/witness.hpp)
+    const SearchedModes<double>& found = c.search();
+    std::vector<Mode> list;
+    for (const auto& x : found.modes) list.push_back(x.first);
+    const Input<S> in = c.input<S>(r);  // before the model of S (not_exact)
+    A = search_achievable(*c.get<S>().expressions, found.modes, transitions(list), in);
+  }
+  w.begin_object();
+  w.key("achievable"), w.begin_array();
+  for (const auto& t : A.transitions) {
+    w.begin_object();
+    w.key("case"), w.string(t.kind == Case::impulsive ? "impulsive" : "non-impulsive");
+    w.key("from"), names(w, t.from);
+    w.key("to"), names(w, t.to);
+    w.key("witness"), w.begin_object();
+    w.key("q"), numbers(w, t.q);
+    w.key("qd"), numbers(w, t.qd);
+    w.end_object();
+    w.end_object();
+  }
+  w.end_array();
+  w.key("count"), w.unsigned_integer(A.transitions.size());
+  w.key("exact"), w.boolean(A.exact);
+  w.end_object();
+}
+
+#define RBHD_MODES_OP(S)                                                                                       \
+  template void modes_op<S, JsonRequest, TreeWriter>(Context&, std::string_view, const JsonRequest&, TreeWriter&); \
+  template void modes_op<S, FastRequest, TextWriter>(Context&, std::string_view, const FastRequest&, TextWriter&);
+RBHD_MODES_OP(double)
+RBHD_MODES_OP(mp50)
+RBHD_MODES_OP(mp100)
+RBHD_MODES_OP(rational)
+RBHD_ORACLE_OPS(achievable_op)
+
+}  // namespace rbhd::oracle

@@ -1,0 +1,107 @@
+// The ops at one state: domain (3), flow (4), reset (9) and guard (5)–(8). Each reads its request
+// fields (docs/protocol.md §4) and writes its answer's fields in key order (src/oracle/codec.hpp).
+// A request with several bad fields is answered with the first error in the order each op reads
+// them: the mode(s) and slip, then t and u, then q and qd.
+#include "oracle/context.hpp"
+
+namespace rbhd::oracle {
+
+template <class S, class R, class W> void domain_op(Context& c, const R& r, W& w) {
+  const Mode I = r.mode(c.spec.K, "mode");
+  const auto d = c.with_model<S>([&](const auto& model) { return domain(model, I, c.state<S>(r)); });
+  w.begin_object();
+  w.key("in_domain"), w.boolean(d.in_domain);
+  w.key("violations"), w.begin_array();
+  for (const auto& v : d.violations) {
+    w.begin_object();
+    w.key("constraint"), w.constraint(v.constraint);
+    w.key("kind"), w.string(v.kind == DomainViolation<S>::Kind::gap ? "gap" : "velocity");
+    w.key("value"), w.number(v.value);
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
+}
+
+template <class S, class R, class W> void flow_op(Context& c, const R& r, W& w) {
+  const Mode I = r.mode(c.spec.K, "mode");
+  const Slip s = r.slip(c.spec.K);
+  const auto f = c.with_model<S>([&](const auto& model) {
+    const Input<S> in = c.input<S>(r);  // before the state: errors are reported in this order
+    return flow(model, I, c.state<S>(r), in, s);
+  });
+  w.begin_object();
+  w.key("U"), by_name(w, c.names, I, f.U);
+  w.key("force_unique"), w.boolean(f.force_unique);
+  w.key("lambda"), by_name(w, c.names, I, f.lambda);
+  w.key("motion_unique"), w.boolean(f.motion_unique);
+  w.key("qdd"), numbers(w, f.qdd);
+  w.key("slip"), slips(w, c.names, f.slip);
+  w.end_object();
+}
+
+template <class S, class R, class W> void reset_op(Context& c, const R& r, W& w) {
+  const Mode I = r.mode(c.spec.K, "from"), J = r.mode(c.spec.K, "to");
+  const Slip s = r.slip(c.spec.K);
+  const auto R_ = c.with_model<S>([&](const auto& model) { return reset(model, I, J, c.state<S>(r), s); });
+  w.begin_object();
+  w.key("force_unique"), w.boolean(R_.force_unique);
+  w.key("impulse"), by_name(w, c.names, J, R_.impulse);
+  w.key("motion_unique"), w.boolean(R_.motion_unique);
+  w.key("q"), numbers(w, R_.q);
+  w.key("qd"), numbers(w, R_.qd);
+  w.key("slip"), slips(w, c.names, R_.slip);
+  w.end_object();
+}
+
+/// The guard's answer; "impulse"/"qd_plus" in the impulsive case, "lambda"/"qdd" otherwise.
+template <class S, class W> void write_guard(W& w, const Names& n, const GuardResult<S>& g) {
+  const bool iv = g.kind == Case::impulsive;
+  w.begin_object();
+  w.key("admissible"), w.begin_array();
+  for (const Candidate<S>& c : g.admissible) {
+    w.begin_object();
+    w.key("force_unique"), w.boolean(c.force_unique);
+    w.key(iv ? "impulse" : "lambda"), by_name(w, n, c.mode, c.force);
+    w.key("margin");
+    if (c.margin) w.number(*c.margin);
+    else w.null();
+    w.key("mode"), names(w, c.mode);
+    w.key("motion_unique"), w.boolean(c.motion_unique);
+    w.key(iv ? "qd_plus" : "qdd"), numbers(w, c.motion);
+    w.key("slip"), slips(w, n, c.slip);
+    w.end_object();
+  }
+  w.end_array();
+  w.key("case"), w.string(iv ? "impulsive" : "non-impulsive");
+  w.key("in_domain"), w.boolean(true);
+  w.key("next"), w.begin_array();
+  for (Mode J : g.next) names(w, J);
+  w.end_array();
+  w.key("outlet"), w.boolean(g.outlet);
+  w.key("scope"), names(w, g.scope);
+  w.key("stays"), w.boolean(g.stays);
+  w.key("touching"), names(w, g.touching);
+  w.key("trend_decided"), w.boolean(g.decided);
+  w.key("trend_order"), w.integer(g.trend_order);
+  w.end_object();
+}
+
+template <class S, class R, class W> void guard_op(Context& c, const R& r, W& w) {
+  const Mode I = r.mode(c.spec.K, "mode");
+  const auto g = c.with_model<S>([&](const auto& model) {
+    // "max_trend_order": 0 … 64 (default 6, rbhd/hybrid/trend.hpp); errors are reported in the order
+    // the fields are read here: max_trend_order, t, u, q, qd.
+    const int order = r.has("max_trend_order") ? r.integer_in("max_trend_order", 0, 64) : default_trend_order;
+    const Input<S> in = c.input<S>(r);
+    return guard(model, I, c.state<S>(r), in, order);
+  });
+  write_guard(w, c.names, g);
+}
+
+RBHD_ORACLE_OPS(domain_op)
+RBHD_ORACLE_OPS(flow_op)
+RBHD_ORACLE_OPS(reset_op)
+RBHD_ORACLE_OPS(guard_op)
+
+}  // namespace rbhd::oracle

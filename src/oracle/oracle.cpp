@@ -1,0 +1,124 @@
+// The oracle (rbhd/io/oracle.hpp): the dispatch of a request to its op and scalar, and the answer's
+// envelope ("ok", "id", errors). Reading and writing JSON is src/oracle/codec.hpp; each op is in
+// src/oracle/op_*.cpp, model validation in src/model_check.cpp.
+#include "rbhd/io/oracle.hpp"
+
+#include "oracle/context.hpp"
+
+namespace rbhd {
+
+bool is_query_error(const std::string& code) {
+  return code != "parse_error" && code != "model_invalid" && code != "usage";
+}
+
+namespace oracle {
+
+const SearchedModes<double>& Context::search() {
+  if (searched) return *searched;
+  Vec<double> lo(spec.n()), hi(spec.n());
+  for (Eigen::Index i = 0; i < spec.n(); ++i) {
+    const auto& name = spec.coordinates[static_cast<std::size_t>(i)];
+    auto it = spec.configuration_box.find(name);
+    RBHD_THROW_UNLESS(it != spec.configuration_box.end(), "model_invalid",
+                      spec.source << ": configuration_box: the gaps are nonlinear, so modes are found by a witness "
+                                     "search over the box, which needs bounds for '" << name << "'");
+    lo[i] = parse_scalar<double>(it->second.first);
+    hi[i] = parse_scalar<double>(it->second.second);
+  }
+  searched = search_modes(ExpressionModel<double>(spec), ExpressionModel<mp50>(spec), lo, hi);
+  return *searched;
+}
+
+namespace {
+
+template <class S, class R, class W> void answer_op(Context& c, std::string_view op, const R& r, W& w) {
+  if (op == "modes" || op == "transitions") modes_op<S>(c, op, r, w);
+  else if (op == "achievable") achievable_op<S>(c, r, w);
+  else if (op == "domain") domain_op<S>(c, r, w);
+  else if (op == "flow") flow_op<S>(c, r, w);
+  else if (op == "reset") reset_op<S>(c, r, w);
+  else if (op == "guard") guard_op<S>(c, r, w);
+  else if (op == "simulate") simulate_op<S>(c, r, w);
+  else if (op == "check") check_op<S>(c.spec, w);
+  else
+    throw Error("unknown_op", "unknown op '" + std::string(op) +
+                                  "' (modes, transitions, achievable, domain, flow, reset, guard, simulate, check)");
+}
+
+template <class R, class W> void answer_op(Context& c, std::string_view op, std::string_view scalar, const R& r, W& w) {
+  if (scalar == "double") answer_op<double>(c, op, r, w);
+  else if (scalar == "mp50") answer_op<mp50>(c, op, r, w);
+  else if (scalar == "mp100") answer_op<mp100>(c, op, r, w);
+  else if (scalar == "rational") answer_op<rational>(c, op, r, w);
+  else throw Error("usage", "unknown scalar '" + std::string(scalar) + "' (double, mp50, mp100, rational)");
+}
+
+json error(const std::string& code, const std::string& message) {
+  return json{{"ok", false}, {"error", {{"code", code}, {"message", message}}}};
+}
+
+}  // namespace
+}  // namespace oracle
+
+struct Oracle::Impl : oracle::Context {
+  using Context::Context;
+};
+
+Oracle::Oracle(ModelSpec spec) : impl_(std::make_unique<Impl>(std::move(spec))) {}
+Oracle::~Oracle() = default;
+const ModelSpec& Oracle::spec() const { return impl_->spec; }
+
+nlohmann::json Oracle::answer(const nlohmann::json& request) {
+  using oracle::json;
+  json id = request.is_object() && request.contains("id") ? request["id"] : json();
+  json out;
+  try {
+    RBHD_THROW_UNLESS(request.is_object(), "parse_error", "a request is a JSON object");
+    RBHD_THROW_UNLESS(request.contains("op") && request["op"].is_string(), "unknown_op", "the request needs \"op\"");
+    const std::string op = request["op"].get<std::string>();
+    const std::string scalar = request.value("scalar", std::string("double"));
+    oracle::TreeWriter w(impl_->names);
+    oracle::answer_op(*impl_, op, scalar, oracle::JsonRequest(request), w);
+    out = w.take();
+    out["ok"] = true;
+  } catch (const Error& e) {
+    out = oracle::error(e.code(), e.what());
+  } catch (const json::exception& e) {
+    out = oracle::error("parse_error", e.what());
+  } catch (const std::exception& e) {  // an internal invariant: report it, keep the stream going
+    out = oracle::error("internal_error", e.what());
+  }
+  if (!id.is_null()) out["id"] = id;
+  return out;
+}
+
+nlohmann::json Oracle::answer_line(const std::string& line) {
+  nlohmann::json request;
+  try {
+    request = nlohmann::json::parse(line);
+  } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number out of range (1e400)
+    return oracle::error("parse_error", std::string("malformed JSON: ") + e.what());
+  }
+  return answer(request);
+}
+
+void Oracle::answer_text(const std::string& line, std::string& out) {
+  // The fast way: a flat request line read by simdjson, its answer written directly. Any error, or
+  // any line it does not read, takes the general way, whose answer it would have been.
+  oracle::FastRequest& r = impl_->fast;
+  const std::size_t start = out.size();
+  if (r.read(line)) {
+    try {
+      oracle::TextWriter w(out, impl_->names);
+      if (!r.id_text().empty()) w.add_top_level("id", r.id_text());
+      w.add_top_level("ok", "true");
+      oracle::answer_op(*impl_, r.op(), r.scalar(), r, w);
+      return;
+    } catch (const std::exception&) {
+      out.resize(start);
+    }
+  }
+  out += json_text(answer_line(line));
+}
+
+}  // namespace rbhd
