@@ -7,6 +7,7 @@
 
 #include <boost/math/constants/constants.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -166,15 +167,88 @@ TYPED_TEST(SimulateBodies, RockingBlockIsZeno) {
   }
   const auto& last = r.events.back();
   const S gap = last.t - r.events[r.events.size() - 2].t;
-  ASSERT_TRUE(r.accumulation_time.has_value());
+  ASSERT_TRUE(r.accumulation_time.has_value() && r.accumulation.has_value());
   EXPECT_GT(*r.accumulation_time, last.t);
   // The remaining intervals sum to Δ r/(1 − r) with r → 0.7 from below: the estimate lies between.
   EXPECT_LT(*r.accumulation_time, S(last.t + gap * S(7) / S(3) * S(1.01)));
   EXPECT_GT(*r.accumulation_time, S(last.t + gap * S(2)));
+  // The bracket (proofs/simulate_method.md (g)) holds t∞ from quadrature (proofs/scripts/rocking_quadrature.py
+  // 0.5 1 0.1: 1.4734947335637001322) and is at most zeno_width = 1e-6 wide, relative.
+  const S t_inf = v<S>("1.4734947335637001322");
+  EXPECT_LE(r.accumulation->lower, t_inf);
+  EXPECT_GE(r.accumulation->upper, t_inf);
+  EXPECT_LE(S(r.accumulation->upper - r.accumulation->lower), S(S(1e-6) * t_inf));
   EXPECT_EQ(r.t, last.t);  // stopped at the last event, not stepped on
   // The arcs between impacts are constrained and nonlinear (the drift projection works there): the
   // second impact against its quadrature value (proofs/simulate_bodies.md §J, 20 digits).
   EXPECT_TRUE(close(r.events[1].t, v<S>("0.65522704964328141780"), v<S>(std::is_same_v<S, double> ? "1e-11" : "1e-19")));
+}
+
+// A slender block (w = 0.3, h = 1.2: Housner's ratio 0.9118) released at θ₀ = 0.2: its ratios climb
+// slowly to ρ, so a window's point estimate falls far short; the bracket still holds t∞ =
+// 10.708426160494041190 (proofs/scripts/rocking_quadrature.py 0.3 1.2 0.2) and is 1e-6 narrow.
+TEST(SimulateZeno, SlenderRockingBlockBracket) {
+  const double theta = 0.2, w = 0.3, h = 1.2, t_inf = 10.708426160494041190;
+  const ModelSpec spec = load_model(model_path("rocking_block.json"), {{"w", "3/10"}, {"h", "6/5"}});
+  const auto r = simulate(ExpressionModel<double>(spec), spec.K.mode({"L", "Lt"}),
+                          State<double>{vs<double>({0, w * std::sin(theta) + h * std::cos(theta), theta}), vs<double>({0, 0, 0})},
+                          {}, 20.0);
+  ASSERT_EQ(r.status, SimulationStatus::zeno) << r.message;
+  ASSERT_TRUE(r.accumulation.has_value());
+  EXPECT_LE(r.accumulation->lower, t_inf);
+  EXPECT_GE(r.accumulation->upper, t_inf);
+  EXPECT_LE(r.accumulation->upper - r.accumulation->lower, 1e-6 * t_inf);
+  EXPECT_LE(r.accumulation->lower, *r.accumulation_time);
+  EXPECT_LE(*r.accumulation_time, r.accumulation->upper);
+}
+
+// With zeno = continue_past the run records zeno_limit at t∞, rests flat on both corners with every
+// corner row in the mode and qd = 0 (proofs/simulate_method.md (g)), and goes on to `until`.
+TEST(SimulateZeno, ContinuesAtRest) {
+  using S = double;
+  using std::cos;
+  using std::sin;
+  const S theta = v<S>("0.1"), w = v<S>("1/2"), h = S(1);
+  SimulationOptions<S> o;
+  o.zeno = ZenoPolicy::continue_past;
+  const auto r = run<S>("rocking_block.json", {"L", "Lt"},
+                        {vs<S>({S(0), S(w * sin(theta) + h * cos(theta)), theta}), vs<S>({S(0), S(0), S(0)})}, {}, S(3), o);
+  ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
+  ASSERT_TRUE(r.accumulation.has_value());
+  const auto limit = std::find_if(r.events.begin(), r.events.end(), [](const auto& e) { return e.cause == EventCause::zeno_limit; });
+  ASSERT_NE(limit, r.events.end());
+  EXPECT_GE(limit->t, r.accumulation->lower);
+  EXPECT_LE(limit->t, r.accumulation->upper);
+  EXPECT_EQ(spec_label(r.mode), "L,Lt,R,Rt");
+  EXPECT_EQ(r.t, S(3));
+  EXPECT_TRUE(close(r.x.qd, vs<S>({S(0), S(0), S(0)})));
+  EXPECT_TRUE(close(r.x.q[2], S(0)));
+}
+
+// The tilted bar of proofs/scripts/bar_quadrature.py (θ₀ = π/6, its lower end 1/10 above the floor,
+// frictionless) lands on its left end, slides, and lands flat: both events at every tolerance a user
+// may ask for, and at the default tolerance their times to the last digits (2e-15 relative in double,
+// 1e-45 in mp50) against the quadrature.
+TYPED_TEST(SimulateBodies, BarTiltedAtEveryTolerance) {
+  using S = TypeParam;
+  const bool is_double = std::is_same_v<S, double>;
+  const S pi = boost::math::constants::pi<S>();
+  const State<S> x0{vs<S>({S(0), v<S>("0.35"), S(pi / S(6))}), vs<S>({S(0), S(0), S(0)})};
+  const S t1 = v<S>("0.14278431229270644669672801877508532804585338605913");
+  const S t2 = v<S>("0.3025013388293158169655884200417873914898868196166");
+  std::vector<S> tolerances;
+  if (is_double) tolerances = {S(0), S(1e-10), S(1e-11), S(1e-12), S(1e-13), S(1e-14), S(1e-15)};
+  else tolerances = {S(0), v<S>("1e-30"), v<S>("1e-36"), v<S>("1e-42"), v<S>("1e-45"), v<S>("1e-48")};
+  for (const S& tol : tolerances) {
+    SimulationOptions<S> o;
+    o.tol = tol;
+    const auto r = run<S>("bar.json", {}, x0, {}, S(1), o);
+    ASSERT_EQ(r.status, SimulationStatus::reached_time) << "tol " << to_string(tol) << ": " << r.message;
+    ASSERT_EQ(sequence("bar.json", r), (std::vector<std::string>{"0>left", "left>left,right"})) << "tol " << to_string(tol);
+    const S bound = tol == S(0) ? v<S>(is_double ? "2e-15" : "1e-45") : S(S(1000) * tol);
+    EXPECT_LE(abs_value(S(r.events[0].t - t1)), bound * t1) << "tol " << to_string(tol) << ": t₁ = " << to_string(r.events[0].t);
+    EXPECT_LE(abs_value(S(r.events[1].t - t2)), bound * t2) << "tol " << to_string(tol) << ": t₂ = " << to_string(r.events[1].t);
+  }
 }
 
 // Convergence on a constrained nonlinear arc (rocking about L): the error of the second impact time

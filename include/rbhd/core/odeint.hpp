@@ -7,6 +7,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 // PLATFORM.md §2: in Boost 1.74 number<>::value_type is the number itself, so odeint's value-type
@@ -22,9 +23,28 @@ namespace rbhd::detail {
 /// a few hundred ε, the tightest at which each stepper still converges in its scalar, so the event
 /// times carry the arithmetic's error and not the integration's.
 template <class S> S default_simulation_tolerance() {
-  if constexpr (std::is_same_v<S, double>) return 1e-14;
+  if constexpr (std::is_same_v<S, double>) return 1e-15;
   else if constexpr (std::is_same_v<S, mp50>) return S("1e-47");
   else return S("1e-97");
+}
+
+/// The state (q, qd) as odeint's state vector (q, then qd), and back.
+template <class S> std::vector<S> odeint_join(const Vec<S>& q, const Vec<S>& qd) {
+  std::vector<S> v(static_cast<std::size_t>(2 * q.size()));
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    v[static_cast<std::size_t>(i)] = q[i];
+    v[static_cast<std::size_t>(i + q.size())] = qd[i];
+  }
+  return v;
+}
+template <class S> std::pair<Vec<S>, Vec<S>> odeint_split(const std::vector<S>& v) {
+  const auto n = static_cast<Eigen::Index>(v.size() / 2);
+  std::pair<Vec<S>, Vec<S>> x{Vec<S>(n), Vec<S>(n)};
+  for (Eigen::Index i = 0; i < n; ++i) {
+    x.first[i] = v[static_cast<std::size_t>(i)];
+    x.second[i] = v[static_cast<std::size_t>(i + n)];
+  }
+  return x;
 }
 
 /// Calls `f` with a dense-output stepper for the state type std::vector<S>: Dormand–Prince 5(4) in

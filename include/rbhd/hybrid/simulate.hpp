@@ -51,7 +51,11 @@ template <class S> struct SimulationOptions {
   std::size_t max_steps = 2'000'000;
   std::size_t max_events = 100'000;
   int zeno_window = 8;         ///< geometric intervals needed to declare zeno
-  S drift = S(1);              ///< drift allowed after a step, in units of tol (0: project beyond rounding)
+  /// Drift of a_I = 0, A_I qd = 0 allowed after a step, in units of tol; 0: project whenever it is
+  /// beyond rounding. Default 0 in double (a restart costs Dormand–Prince one evaluation, and a drift
+  /// of the size of tol would cost event times their last digits), 1 in mp50/mp100 (a restart costs
+  /// Bulirsch–Stoer its order; their tolerances are far below the digits asked of them).
+  S drift = std::is_same_v<S, double> ? S(0) : S(1);
   S output_step = S(0);        ///< dense output every output_step (0: the end of each step)
   bool record = true;          ///< keep the trajectory samples
   S zeno_width = S(1e-6);      ///< follow accumulating impacts until t∞'s bracket is this narrow (relative)

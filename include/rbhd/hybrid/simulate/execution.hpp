@@ -29,19 +29,6 @@ namespace rbhd {
 
 namespace detail {
 
-/// The run's scales (MATH.md §6), the floors of every zero test inside an execution: |q_j| counts at
-/// least L = the largest |q_j| and |a_k| at the start; |qd_j| at least the largest initial |qd_j|,
-/// the speed |q̈₀|·(until − t0) the free acceleration q̈₀ = M⁻¹f reaches over the run, and √(|q̈₀| L),
-/// the speed of a fall through L.
-template <class S> ZeroFloor<S> run_scales(const Snapshot<S>& s, const S& duration) {
-  using std::sqrt;
-  ZeroFloor<S> z;
-  z.q = std::max(max_abs<S>(Mat<S>(s.q)), s.gap.size() ? max_abs<S>(Mat<S>(s.gap)) : S(0));
-  const S a = max_abs<S>(Mat<S>(s.Minv * s.f));
-  z.qd = std::max({max_abs<S>(Mat<S>(s.qd)), S(a * duration), S(sqrt(S(a * z.q)))});
-  return z;
-}
-
 template <Model Mdl> class Execution {
  public:
   using S = typename Mdl::Scalar;
@@ -120,22 +107,10 @@ template <Model Mdl> class Execution {
   }
 
   static State<S> split(const Vector& v) {
-    const auto n = static_cast<Eigen::Index>(v.size() / 2);
-    State<S> x{Vec<S>(n), Vec<S>(n)};
-    for (Eigen::Index i = 0; i < n; ++i) {
-      x.q[i] = v[static_cast<std::size_t>(i)];
-      x.qd[i] = v[static_cast<std::size_t>(i + n)];
-    }
-    return x;
+    auto [q, qd] = odeint_split<S>(v);
+    return {std::move(q), std::move(qd)};
   }
-  static Vector join(const State<S>& x) {
-    Vector v(static_cast<std::size_t>(2 * x.q.size()));
-    for (Eigen::Index i = 0; i < x.q.size(); ++i) {
-      v[static_cast<std::size_t>(i)] = x.q[i];
-      v[static_cast<std::size_t>(i + x.q.size())] = x.qd[i];
-    }
-    return v;
-  }
+  static Vector join(const State<S>& x) { return odeint_join<S>(x.q, x.qd); }
 
   void report_progress() {
     if (!o_.progress) return;
@@ -191,7 +166,7 @@ template <Model Mdl> class Execution {
       }
       if (found) {
         record_until(next_output, found->t, dense);
-        event(*found, w, b, dense, at);
+        event(*found, dense(found->t), w, b, dense, at);
         return;
       }
       record_until(next_output, tb, dense);
@@ -223,15 +198,14 @@ template <Model Mdl> class Execution {
     }
   }
 
-  /// The event `found` of watch set `w`, in the piece that ended at probe `b`: the state at the
-  /// crossing, snapped; a look-ahead for force events; then the guard decides.
+  /// The event `found` of watch set `w` with state x, in the piece that ended at probe `b`: the state
+  /// snapped; a look-ahead for force events; then the guard decides.
   template <class Dense, class At>
-  void event(const Found<S>& found, const std::vector<Watch>& w, const Probe<S>& b, const Dense& dense, const At& at) {
+  void event(const Found<S>& found, State<S> x, const std::vector<Watch>& w, const Probe<S>& b, const Dense& dense, const At& at) {
     const S te = found.t;
-    State<S> x = dense(te);
     r_.arcs.back().t1 = te;
     const Watch& c = w[found.watch];
-    const Probe<S> here = at(te);
+    const Probe<S> here = probe_at(te, x, w);
     // A force event (liftoff, stick to slip) is an order-0 tie: it is decided at a look-ahead state on
     // I's flow where the crossing function is clearly negative, −η (proofs/simulate_method.md (c)).
     std::optional<std::pair<S, State<S>>> ahead;
@@ -390,24 +364,15 @@ template <Model Mdl> class Execution {
     to_limit(*r_.accumulation_time);
   }
 
-  /// The limit of accumulating impacts (MATH.md §6): at t∞, every normal touching now with its
-  /// tangential rows whose velocity after the impacts shrinks (each at most the speed ratio times its
-  /// value one or two impacts before), q projected onto their gaps and qd M-orthogonally onto their rows.
+  /// The limit of accumulating impacts at t∞ (zeno.hpp, limit_mode): q projected onto the limit
+  /// mode's gaps and qd M-orthogonally onto its rows; then settle's loop decides there.
   void to_limit(const S& t_inf) {
-    const Snapshot<S> s = snap(r_.t, r_.x);
-    Mode Z;
-    for (auto k : touching(s).indices()) Z = Z.with(k);
-    const std::size_t n = r_.events.size();
-    const auto velocity_after = [&](std::size_t back, std::size_t i) {
-      const Event<S>& e = r_.events[n - 1 - back];
-      return abs_value(S(snap(e.t, State<S>{e.q, e.qd_plus}).velocity(i)));
-    };
-    for (std::size_t i = 0; i < K_.size(); ++i) {
-      if (K_.is_normal(i) || !Z.contains(K_.alpha(i))) continue;
-      const S now = velocity_after(0, i);
-      const S before = n >= 3 ? std::max(velocity_after(1, i), velocity_after(2, i)) : now;
-      if (Tolerance<S>::is_zero(now, s.velocity_scale(i)) || now <= speed_ratio_ * S(1.001) * before) Z = Z.with(i);
+    std::vector<State<S>> after;
+    for (std::size_t back = 0; back < 3 && back < r_.events.size(); ++back) {
+      const Event<S>& e = r_.events[r_.events.size() - 1 - back];
+      after.push_back(State<S>{e.q, e.qd_plus});
     }
+    const Mode Z = limit_mode(snap(r_.t, r_.x), after, speed_ratio_, [&](const State<S>& x) { return snap(r_.t, x); });
     State<S> x = r_.x;
     project_.onto(t_inf, input(t_inf), x, Z);
     Candidate<S> c;
@@ -419,7 +384,6 @@ template <Model Mdl> class Execution {
     instants_.clear();
     last_kinetic_ = S(0);
     record(EventCause::zeno_limit, std::nullopt, Case::non_impulsive, c, R);
-    // settle's loop goes on from here: the guard decides in the limit mode at t∞.
   }
 };
 

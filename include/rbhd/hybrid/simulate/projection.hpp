@@ -2,17 +2,33 @@
 // correction after a step and the snap of every state a guard, an event or a domain test reads.
 //
 // q is moved by Newton steps along M⁻¹A_Zᵀ onto {a_Z(q) = 0}, and qd M-orthogonally onto ker A_Z (the
-// reset (9) into Z itself). Residuals are read with the snapshot's zero floor (the run's scales), so
-// "to the scalar's precision" means: until the residual is zero with a factor 4 to spare.
+// reset (9) into Z itself). Residuals are read with the snapshot's zero floor (the run's scales), and
+// "to the scalar's precision" means: until the residual is within 16ε of its scale.
 #pragma once
 
 #include "rbhd/model/model.hpp"
 #include "rbhd/solve/linear.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
 namespace rbhd::detail {
+
+/// The run's scales (MATH.md §6; proofs/simulate_method.md (f)), the floors of every zero test inside an execution: |q_j| counts at
+/// least L = the largest |q_j| and |a_k| at the start; |qd_j| at least the largest initial |qd_j|,
+/// the speed |q̈₀|·(until − t0) the free acceleration q̈₀ = M⁻¹f reaches over the run, and √(|q̈₀| L),
+/// the speed of a fall through L.
+template <class S> ZeroFloor<S> run_scales(const Snapshot<S>& s, const S& duration) {
+  using std::sqrt;
+  ZeroFloor<S> z;
+  z.q = std::max(max_abs<S>(Mat<S>(s.q)), s.gap.size() ? max_abs<S>(Mat<S>(s.gap)) : S(0));
+  const S a = max_abs<S>(Mat<S>(s.Minv * s.f));
+  z.qd = std::max({max_abs<S>(Mat<S>(s.qd)), S(a * duration), S(sqrt(S(a * z.q)))});
+  return z;
+}
 
 template <Model Mdl> struct Projector {
   using S = typename Mdl::Scalar;
@@ -37,24 +53,33 @@ template <Model Mdl> struct Projector {
     return Vec<S>(s.Minv * A.transpose() * y.particular);
   }
 
+  /// Rounding: a residual within 16ε of its scale is as zero as the scalar can make it.
+  static bool rounding(const S& r, const S& scale) {
+    return abs_value(r) <= S(std::numeric_limits<S>::epsilon()) * S(16) * scale;
+  }
+
   /// q onto a_Z(q) = 0 (Z's normals). `allowed`: residuals up to it are left alone (the drift test
-  /// after a step allows the integration tolerance). Returns whether q moved.
+  /// after a step allows the integration tolerance). Newton steps go on until the residual is at
+  /// rounding level or stops halving. Returns whether q moved.
   bool position(const S& t, const Vec<S>& u, State<S>& x, Mode Z, const S& allowed = S(0)) const {
     std::vector<Eigen::Index> rows;
     for (auto k : Z.indices())
       if (m.constraints().is_normal(k)) rows.push_back(static_cast<Eigen::Index>(k));
     bool moved = false;
+    S last = S(-1);
     for (int iteration = 0; iteration < 8 && !rows.empty(); ++iteration) {
       const Snapshot<S> s = snap(t, u, x);
       Vec<S> r(static_cast<Eigen::Index>(rows.size()));
       bool zero = true;
+      S size = S(0);
       for (std::size_t k = 0; k < rows.size(); ++k) {
-        const auto row = static_cast<std::size_t>(rows[k]);
-        r[static_cast<Eigen::Index>(k)] = s.gap[rows[k]];
-        if (!Tolerance<S>::is_zero(S(s.gap[rows[k]] * S(4)), s.gap_scale(row)) && abs_value(S(s.gap[rows[k]])) > allowed)
-          zero = false;
+        const S a = s.gap[rows[k]];
+        r[static_cast<Eigen::Index>(k)] = a;
+        if (!rounding(a, s.gap_scale(static_cast<std::size_t>(rows[k]))) && abs_value(a) > allowed) zero = false;
+        size = std::max(size, abs_value(a));
       }
-      if (zero) break;
+      if (zero || (last >= S(0) && !(size < last / S(2)))) break;
+      last = size;
       const auto d = correction(s, rows, r);
       if (!d) break;
       x.q -= *d;
@@ -74,7 +99,7 @@ template <Model Mdl> struct Projector {
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const auto kk = static_cast<Eigen::Index>(k);
       r[kk] = s.velocity(static_cast<std::size_t>(rows[k]));
-      if (!Tolerance<S>::is_zero(S(r[kk] * S(4)), s.velocity_scale(static_cast<std::size_t>(rows[k]))) && abs_value(S(r[kk])) > allowed)
+      if (!rounding(r[kk], s.velocity_scale(static_cast<std::size_t>(rows[k]))) && abs_value(S(r[kk])) > allowed)
         zero = false;
     }
     if (zero) return false;

@@ -11,6 +11,7 @@
 
 #include "rbhd/hybrid/simulate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -59,5 +60,27 @@ std::optional<AccumulationBracket<S>> zeno_bracket(const std::vector<S>& instant
   if (falling && r + e < S(1)) return AccumulationBracket<S>{S(tn - dt), S(tn + tail(S(r + e)) + dt)};
   return std::nullopt;
 }
+
+namespace detail {
+/// The limit mode of accumulating impacts (MATH.md §6): every normal touching at `now` (the state
+/// after the last impact), with each of its tangential rows whose velocity after the impacts shrinks —
+/// zero, or at most 1.001·speed_ratio times its larger value one or two impacts before (`after`: the
+/// states after the last impacts, newest first; `at` snapshots one of them).
+template <class S, class At>
+Mode limit_mode(const Snapshot<S>& now, const std::vector<State<S>>& after, const S& speed_ratio, const At& at) {
+  const ConstraintSet& K = now.constraints();
+  Mode Z;
+  for (auto k : K.normals().indices())
+    if (now.touching(k)) Z = Z.with(k);
+  for (std::size_t i = 0; i < K.size(); ++i) {
+    if (K.is_normal(i) || !Z.contains(K.alpha(i))) continue;
+    const S v = abs_value(S(now.velocity(i)));
+    S before = v;
+    if (after.size() >= 3) before = std::max(abs_value(S(at(after[1]).velocity(i))), abs_value(S(at(after[2]).velocity(i))));
+    if (Tolerance<S>::is_zero(v, now.velocity_scale(i)) || v <= speed_ratio * S(1.001) * before) Z = Z.with(i);
+  }
+  return Z;
+}
+}  // namespace detail
 
 }  // namespace rbhd
