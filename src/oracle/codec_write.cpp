@@ -8,6 +8,8 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace rbhd::oracle {
@@ -143,6 +145,20 @@ Names::Names(const ConstraintSet& k) : K(k) {
   std::sort(sorted.begin(), sorted.end(), [&](std::size_t a, std::size_t b) { return K[a].name < K[b].name; });
 }
 
+namespace {
+/// The keys of an object in increasing byte order, as a nlohmann::json object holds them (RBHD_CHECKED).
+/// A key out of order is a bug of an op's writer, not of a request: it stops the program, since an
+/// exception would only send the line the general way, which has no such check, and hide it.
+[[maybe_unused]] void key_in_order(std::string_view& last, std::string_view k) {
+  if (!last.empty() && !(last < k)) {
+    std::fprintf(stderr, "rbhd: internal error: answer key \"%.*s\" written after \"%.*s\" (keys must increase)\n",
+                 static_cast<int>(k.size()), k.data(), static_cast<int>(last.size()), last.data());
+    std::abort();
+  }
+  last = k;
+}
+}  // namespace
+
 void TextWriter::add_top_level(std::string_view key, std::string_view text) {
   RBHD_DEMAND(top_count_ < top_.size());
   std::size_t i = top_count_++;
@@ -180,10 +196,7 @@ void TextWriter::end_array() {
 void TextWriter::key(std::string_view k) {
   if (depth_ == 1) flush_top_level(k);
 #ifdef RBHD_CHECKED
-  // The keys of an object in increasing byte order, as a nlohmann::json object holds them.
-  std::string_view& last = last_key_[static_cast<std::size_t>(depth_)];
-  RBHD_DEMAND(last.empty() || last < k);
-  last = k;
+  key_in_order(last_key_[static_cast<std::size_t>(depth_)], k);
 #endif
   sep();
   o_ += '"', o_ += k, o_ += "\":";
@@ -191,10 +204,7 @@ void TextWriter::key(std::string_view k) {
 
 void TextWriter::key(std::size_t constraint) {
 #ifdef RBHD_CHECKED
-  std::string_view& last = last_key_[static_cast<std::size_t>(depth_)];
-  const std::string_view k = names_.K[constraint].name;
-  RBHD_DEMAND(last.empty() || last < k);
-  last = k;
+  key_in_order(last_key_[static_cast<std::size_t>(depth_)], names_.K[constraint].name);
 #endif
   sep();
   o_ += names_.quoted[constraint];
