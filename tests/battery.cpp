@@ -349,8 +349,8 @@ template <class S, class Mdl> struct Energy {
 /// the state first put on its contacts to T's precision: q by Newton steps along M⁻¹Aᵀ onto every
 /// normal within `near` of zero, qd M-orthogonally onto the kernel of I's rows and of every touching
 /// row whose velocity is within `near` of zero (the ties the run's own rounding left open). The
-/// trends are read up to the default order. Returns the size of the admissible set.
-template <class T, class Mdl> std::size_t admissible_again(const Mdl& m, Mode I, State<T> x, const T& t, const T& near) {
+/// trends are read up to the default order. Returns the modes of the admissible set.
+template <class T, class Mdl> std::vector<Mode> admissible_again(const Mdl& m, Mode I, State<T> x, const T& t, const T& near) {
   const ConstraintSet& K = m.constraints();
   const auto project = [&](const std::vector<Eigen::Index>& Z, const Snapshot<T>& s, const Vec<T>& r) -> std::optional<Vec<T>> {
     Mat<T> A(static_cast<Eigen::Index>(Z.size()), s.n());
@@ -394,7 +394,9 @@ template <class T, class Mdl> std::size_t admissible_again(const Mdl& m, Mode I,
     for (std::size_t k = 0; k < Zv.size(); ++k) r[static_cast<Eigen::Index>(k)] = s.velocity(static_cast<std::size_t>(Zv[k]));
     if (const auto d = project(Zv, s, r)) x.qd -= *d;
   }
-  return guard(m, I, x, Input<T>{t, {}}, default_trend_order).admissible.size();
+  std::vector<Mode> modes;
+  for (const auto& c : guard(m, I, x, Input<T>{t, {}}, default_trend_order).admissible) modes.push_back(c.mode);
+  return modes;
 }
 
 template <class T, class S> State<T> lift(const State<S>& x) { return {vec_cast<T>(x.q), vec_cast<T>(x.qd)}; }
@@ -425,21 +427,24 @@ template <class S, class Mdl> Outcome check(const Scene& sc, const ModelSpec& sp
   } else if (r.status == SimulationStatus::ambiguous || r.status == SimulationStatus::no_admissible_mode) {
     const bool empty = r.status == SimulationStatus::no_admissible_mode;
     const S near = S(1000) * err;
-    std::size_t n = 0;
+    std::vector<Mode> again;
     std::string where;
     try {
       if (spec.polyhedral()) {
         where = "rational";
-        n = admissible_again<rational>(polyhedral_model<rational>(spec), r.mode, lift<rational>(r.x), scalar_cast<rational>(r.t),
+        again = admissible_again<rational>(polyhedral_model<rational>(spec), r.mode, lift<rational>(r.x), scalar_cast<rational>(r.t),
                                        scalar_cast<rational>(near));
       } else {
         where = "mp100";
-        n = admissible_again<mp100>(ExpressionModel<mp100>(spec), r.mode, lift<mp100>(r.x), scalar_cast<mp100>(r.t),
+        again = admissible_again<mp100>(ExpressionModel<mp100>(spec), r.mode, lift<mp100>(r.x), scalar_cast<mp100>(r.t),
                                     scalar_cast<mp100>(near));
       }
-      if (empty ? n != 0 : n < 2)
+      if (empty ? !again.empty() : again.size() < 2) {
+        std::string list;
+        for (Mode J : again) list += (list.empty() ? "" : ", ") + K.label(J);
         fail("recheck", out.status + " at t = " + text(r.t) + " from mode " + K.label(r.mode) + ", but the guard in " + where +
-                            " at that state admits " + std::to_string(n) + " mode(s)");
+                            " at that state admits " + std::to_string(again.size()) + " mode(s)" + (list.empty() ? "" : ": " + list));
+      }
     } catch (const Error& e) {
       fail("recheck", out.status + " at t = " + text(r.t) + ": the guard in " + where + " at that state fails: " + e.code() + ": " +
                           e.what());

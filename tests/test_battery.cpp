@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -66,6 +68,28 @@ TEST(BatteryChecker, ConfirmsAPainleveStopWithTheGuardInMp100) {
   const Outcome o = run(s, RBHD_MODELS);
   EXPECT_EQ(o.status, "no_admissible_mode") << o.message;
   for (const auto& f : o.failures) ADD_FAILURE() << f.check << ": " << f.reason;
+}
+
+// The energy check can fail: a point pushed along the floor by a constant force gains ½·(2t)² of
+// kinetic energy, which a model without inputs may not; the checker says so and passes the rest.
+TEST(BatteryChecker, FlagsEnergyGainedFromAForce) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rbhd_battery_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "pushed.json") << R"({"name": "pushed", "coordinates": ["x", "y"], "parameters": {"m": "1"},
+    "mass_matrix": [["m", "0"], ["0", "m"]], "potential": "9.81*m*y", "forces": ["2", "0"],
+    "constraints": [{"name": "floor", "gap": "y"}]})";
+  Scene s;
+  s.family = "pushed";
+  s.model = "pushed.json";
+  s.mode = {"floor"};
+  s.q = {"0", "0"};
+  s.qd = {"0", "0"};
+  s.until = "1";
+  s.scalar = "double";
+  const Outcome o = run(s, dir.string());
+  EXPECT_EQ(o.status, "reached_time") << o.message;
+  ASSERT_EQ(o.failures.size(), 1u);
+  EXPECT_EQ(o.failures[0].check, "energy") << o.failures[0].reason;
 }
 
 TEST(BatteryModels, EveryNewModelFileChecksValid) {
