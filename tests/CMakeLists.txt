@@ -73,6 +73,16 @@ rbhd_cli_test(missing_model "modes ${CMAKE_CURRENT_SOURCE_DIR}/golden/no_such_mo
 rbhd_cli_test(bad_scalar "modes ${chapter} --scalar quad" -DEXPECT_RC=2)
 rbhd_cli_test(simulate "simulate ${chapter} --mode {} --q 0,0 --qd 1,0 --u 0,-10 --until 20" -DGOLDEN=${golden}/chapter_simulate.txt)
 rbhd_cli_test(simulate_outside "simulate ${chapter} --mode 1 --q 0,0 --qd 0,0 --until 1" -DEXPECT_RC=1 "-DSTDERR_MATCH=state_not_in_domain")
+# Exit codes of simulate: 0 for the answers (reached_time, zeno, ambiguous, no_admissible_mode), 1 for
+# step_failure and instantaneous_cycle; --zeno continue; --progress.
+set(rocking "${PROJECT_SOURCE_DIR}/examples/models/rocking_block.json --mode L,Lt --q 0,1.0449208736014398,0.1 --qd 0,0,0 --until 3")
+rbhd_cli_test(simulate_zeno "simulate ${rocking}" "-DSTDOUT_MATCH=^.*zeno at t = .*t∞ ∈ \\[1\\.47349")
+rbhd_cli_test(simulate_zeno_continue "simulate ${rocking} --zeno continue" "-DSTDOUT_MATCH=zeno_limit.*reached_time at t = 3.0 in mode L,Lt,R,Rt")
+rbhd_cli_test(simulate_step_failure "simulate ${chapter} --mode {} --q 0,0 --qd 1,0 --u 0,-10 --until 20 --max-events 2" -DEXPECT_RC=1
+              "-DSTDOUT_MATCH=step_failure at t = 1.0")
+rbhd_cli_test(simulate_bad_zeno "simulate ${rocking} --zeno maybe" -DEXPECT_RC=2)
+rbhd_cli_test(simulate_progress "simulate ${chapter} --mode {} --q 0,0 --qd 1,0 --u 0,-10 --until 20 --max-step 2e-5 --progress"
+              "-DSTDERR_MATCH=rbhd simulate: t = [0-9.e-]+, [0-9]+ events so far")
 
 # The fuzz properties of the readers under AddressSanitizer + UndefinedBehaviorSanitizer in every
 # build (issue "Model files…", §4): the model parser, the expression parser and the JSON-lines oracle

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <fstream>
+#include <unistd.h>
 #include <iostream>
 #include <sstream>
 
@@ -157,6 +158,7 @@ int main(int argc, char** argv) {
   rst->add_option("--from", from)->required();
   rst->add_option("--to", to)->required();
   std::string until, tol, max_step, output_step, csv, svg, zeno;
+  std::size_t max_events = 0;
   bool progress = false;
   auto* sim = app.add_subcommand("simulate", "the hybrid execution from (mode, q, qd) until --until");
   common(sim), state(sim), input(sim);
@@ -167,6 +169,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"stop", "continue"}));
   sim->add_flag("--progress", progress, "print the time reached and the events so far to stderr (default when stderr is a terminal)");
   sim->add_option("--max-step", max_step, "largest integration step");
+  sim->add_option("--max-events", max_events, "stop with step_failure after this many events (default 100000)");
   sim->add_option("--output-step", output_step, "spacing of the dense output points (--csv, --svg)");
   sim->add_option("--csv", csv, "write the trajectory (t, j, mode, q, qd, λ, gaps) to this file");
   sim->add_option("--svg", svg, "draw the execution to this SVG file");
@@ -221,7 +224,13 @@ int main(int argc, char** argv) {
     if (!max_step.empty()) req["max_step"] = max_step;
     if (!output_step.empty()) req["output_step"] = output_step;
     if (!zeno.empty()) req["zeno"] = zeno;
+    if (max_events > 0) req["max_events"] = max_events;
     if (!csv.empty() || !svg.empty()) req["trajectory"] = true;
+  }
+  if (op == "simulate" && (progress || isatty(STDERR_FILENO))) {
+    oracle->on_progress([](const std::string& t, std::size_t events) {
+      std::cerr << "rbhd simulate: t = " << t << ", " << events << " events so far\n";
+    });
   }
   json a = oracle->answer(req);
   if (op == "simulate" && a["ok"].get<bool>()) {

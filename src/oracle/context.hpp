@@ -10,6 +10,7 @@
 #include "rbhd/rbhd.hpp"
 #include "rbhd/solve/witness.hpp"
 
+#include <functional>
 #include <optional>
 #include <string_view>
 #include <tuple>
@@ -29,6 +30,8 @@ struct Context {
   FastRequest fast;  // answer_text's reader, reused between lines
   std::optional<SearchedModes<double>> searched;
   std::tuple<Models<double>, Models<mp50>, Models<mp100>, Models<rational>> models;
+  /// Where simulate reports its progress (Oracle::on_progress); empty: nowhere.
+  std::function<void(const std::string& t, std::size_t events)> progress;
 
   template <class S> Models<S>& get() {
     Models<S>& m = std::get<Models<S>>(models);

@@ -12,7 +12,7 @@ namespace {
 
 /// The request's options: until (required), tol, max_step, output_step, samples, max_events and
 /// "trajectory": true for the dense output points.
-template <class S, class R> SimulationOptions<S> options(const R& r, S& until) {
+template <class S, class R> SimulationOptions<S> options(const Context& c, const R& r, S& until) {
   const auto scalar = [&](const char* key, const S& otherwise) { return r.has(key) ? r.template scalar<S>(key) : otherwise; };
   RBHD_THROW_UNLESS(r.has("until"), "dimension_mismatch", "simulate needs \"until\", the final time");
   until = scalar("until", S(0));
@@ -23,6 +23,13 @@ template <class S, class R> SimulationOptions<S> options(const R& r, S& until) {
   if (r.has("samples")) o.samples = r.to_int("samples");
   if (r.has("max_events")) o.max_events = r.to_size("max_events");
   o.record = r.flag("trajectory", false);
+  if (r.has("drift")) o.drift = scalar("drift", S(0));
+  if (r.has("zeno_width")) o.zeno_width = scalar("zeno_width", S(0));
+  const std::string zeno = r.text("zeno", "stop");
+  RBHD_THROW_UNLESS(zeno == "stop" || zeno == "continue", "usage", "simulate: \"zeno\" is \"stop\" or \"continue\", not \"" << zeno << "\"");
+  o.zeno = zeno == "stop" ? ZenoPolicy::stop : ZenoPolicy::continue_past;
+  RBHD_THROW_UNLESS(!(o.drift < S(0)) && o.zeno_width > S(0), "usage", "simulate: drift must be ≥ 0 and zeno_width > 0");
+  if (c.progress) o.progress = [&c](const S& t, std::size_t events) { c.progress(to_string(t), events); };
   RBHD_THROW_UNLESS(!(o.tol < S(0)) && !(o.max_step < S(0)) && !(o.output_step < S(0)) && o.samples >= 1, "usage",
                     "simulate: tol, max_step and output_step must be ≥ 0 and samples ≥ 1");
   return o;
@@ -37,6 +44,15 @@ template <class W> void mode_and_slip(W& w, const Names& n, Mode I, const Slip& 
 /// (zeno), the admissible set (ambiguous, no_admissible_mode) and, if recorded, the trajectory.
 template <class S, class W> void write_simulation(W& w, const Names& n, const Simulation<S>& run, bool record) {
   w.begin_object();
+  w.key("accumulation");
+  if (run.accumulation) {
+    w.begin_object();
+    w.key("lower"), w.number(run.accumulation->lower);
+    w.key("upper"), w.number(run.accumulation->upper);
+    w.end_object();
+  } else {
+    w.null();
+  }
   w.key("accumulation_time");
   if (run.accumulation_time) w.number(*run.accumulation_time);
   else w.null();
@@ -121,7 +137,7 @@ template <class S, class R, class W> void simulate_op(Context& c, const R& r, W&
       const Input<S> in = c.input<S>(r);  // t and u, then q and qd, then the options
       const State<S> x0 = c.state<S>(r);
       S until;
-      const SimulationOptions<S> o = options<S>(r, until);
+      const SimulationOptions<S> o = options<S>(c, r, until);
       const Vec<S> u = in.u;
       const InputFunction<S> input = [u](const S&) { return u; };
       write_simulation(w, c.names, simulate(model, I, x0, input, until, o, in.t), o.record);

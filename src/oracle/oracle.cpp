@@ -67,6 +67,7 @@ struct Oracle::Impl : oracle::Context {
 Oracle::Oracle(ModelSpec spec) : impl_(std::make_unique<Impl>(std::move(spec))) {}
 Oracle::~Oracle() = default;
 const ModelSpec& Oracle::spec() const { return impl_->spec; }
+void Oracle::on_progress(std::function<void(const std::string&, std::size_t)> f) { impl_->progress = std::move(f); }
 
 nlohmann::json Oracle::answer(const nlohmann::json& request) {
   using oracle::json;

@@ -4,6 +4,7 @@
 
 #include "rbhd/io/model_file.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <nlohmann/json.hpp>
@@ -30,6 +31,9 @@ class Oracle {
   void answer_text(const std::string& line, std::string& out);
 
   const ModelSpec& spec() const;
+  /// Progress of long simulate requests: `f(t, events)` at most twice a second of wall-clock time,
+  /// with the time reached (as the answer would write it) and the events so far.
+  void on_progress(std::function<void(const std::string& t, std::size_t events)> f);
 
  private:
   struct Impl;
