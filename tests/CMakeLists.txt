@@ -81,7 +81,7 @@ rbhd_cli_test(simulate_zeno_continue "simulate ${rocking} --zeno continue" "-DST
 rbhd_cli_test(simulate_step_failure "simulate ${chapter} --mode {} --q 0,0 --qd 1,0 --u 0,-10 --until 20 --max-events 2" -DEXPECT_RC=1
               "-DSTDOUT_MATCH=step_failure at t = 1.0")
 rbhd_cli_test(simulate_bad_zeno "simulate ${rocking} --zeno maybe" -DEXPECT_RC=2)
-rbhd_cli_test(simulate_progress "simulate ${chapter} --mode {} --q 0,0 --qd 1,0 --u 0,-10 --until 20 --max-step 2e-5 --progress"
+rbhd_cli_test(simulate_progress "simulate ${chapter} --mode {} --q 0,0 --qd 1,0 --u 0,-10 --until 4 --max-step 2e-5 --progress"
               "-DSTDERR_MATCH=rbhd simulate: t = [0-9.e-]+, [0-9]+ events so far")
 
 # The fuzz properties of the readers under AddressSanitizer + UndefinedBehaviorSanitizer in every
