@@ -1,5 +1,5 @@
-// rbhd — the command line (../shared/spec/INTERFACE.md §3): `rbhd <command> MODEL.json [options]`.
-// Every command builds one oracle request (INTERFACE.md §4) and prints its answer, as text for
+// rbhd — the command line (docs/protocol.md §3): `rbhd <command> MODEL.json [options]`.
+// Every command builds one oracle request (docs/protocol.md §4) and prints its answer, as text for
 // people (the chapter's notation: modes as "12", Γ as pairs) or, with --json, the JSON line.
 #include "rbhd/io/oracle.hpp"
 #include "rbhd/io/plot.hpp"

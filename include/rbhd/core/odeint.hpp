@@ -1,4 +1,4 @@
-// rbhd — Boost.Odeint glue: the value types of the multiprecision scalars (PLATFORM.md §2) and the
+// rbhd — Boost.Odeint glue: the value types of the multiprecision scalars (docs/platform.md §2) and the
 // dense-output stepper of each scalar, which the executions integrate with (rbhd/hybrid/simulate.hpp).
 #pragma once
 
@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-// PLATFORM.md §2: in Boost 1.74 number<>::value_type is the number itself, so odeint's value-type
+// docs/platform.md §2: in Boost 1.74 number<>::value_type is the number itself, so odeint's value-type
 // chain recurses; name the value type of each multiprecision scalar explicitly.
 namespace boost::numeric::odeint::detail {
 template <> struct extract_value_type<rbhd::mp50, void> { using type = rbhd::mp50; };

@@ -2,7 +2,7 @@
 //
 // Every component is templated on the scalar S and explicitly instantiated (src/instantiate_*.cpp)
 // for double, mp50, mp100 and rational. rational is exact: the instantiation compiling proves that
-// no component needs sqrt or another transcendental (MATH.md §7).
+// no component needs sqrt or another transcendental (docs/conventions.md §7).
 #pragma once
 
 #include <boost/multiprecision/cpp_bin_float.hpp>
@@ -14,7 +14,7 @@
 #include <string>
 #include <type_traits>
 
-// PLATFORM.md pitfall 1: Boost 1.74's is_byte_container inspects C::const_iterator, which Eigen 3.4
+// docs/platform.md pitfall 1: Boost 1.74's is_byte_container inspects C::const_iterator, which Eigen 3.4
 // declares as void for non-vector expressions; treat those as non-byte containers.
 namespace boost::multiprecision::detail {
 template <class C>
@@ -55,7 +55,7 @@ concept Scalar = requires { ScalarTraits<S>::is_exact; };
 
 template <class S> S abs_value(const S& x) { return x < S(0) ? S(-x) : x; }
 
-/// The tolerance policy, in one place (MATH.md §7). A quantity x computed from terms whose absolute
+/// The tolerance policy, in one place (docs/conventions.md §7). A quantity x computed from terms whose absolute
 /// values sum to `scale` is zero iff |x| ≤ relative() · scale. For rational, relative() = 0, so every
 /// test is exact. For a floating scalar, relative() = 2¹⁰ ε: rounding in the short computations of
 /// the core (a few eliminations of size ≤ |K|+n) stays far below it away from ill-conditioning.

@@ -1,4 +1,4 @@
-// rbhd — hybrid executions (MATH.md §6): follow the flow F_I of the current mode until an event,
+// rbhd — hybrid executions (docs/conventions.md §6): follow the flow F_I of the current mode until an event,
 // let the guard (5) decide the next mode, apply the reset (9), and go on, in hybrid time (t, j).
 //
 // The method, one file each under rbhd/hybrid/simulate/:
@@ -9,8 +9,8 @@
 //  - zeno.hpp        accumulating impacts: a bracket of t∞, and the limit to continue from;
 //  - rbhd/core/odeint.hpp  the steppers (Dormand–Prince 5(4) in double, Bulirsch–Stoer in mp50/mp100).
 //
-// Tolerance policy (MATH.md §6): the start state is a user's input and is checked strictly (D_I0 with
-// the scale-relative tolerance of MATH.md §7). Every later state is the simulator's own: it is
+// Tolerance policy (docs/conventions.md §6): the start state is a user's input and is checked strictly (D_I0 with
+// the scale-relative tolerance of docs/conventions.md §7). Every later state is the simulator's own: it is
 // projected onto the current mode's manifold to the scalar's precision before each guard, event and
 // domain test, and every zero test reads the run's scales as a floor (Snapshot::floor: the initial
 // |q| and gaps; the initial |qd|, |q̈₀|·(until − t0) and √(|q̈₀|·L)), never only the size of the

@@ -55,7 +55,7 @@ template <class S> FlowJet<S> flow_jet(const Snapshot<S>& x, const ContactSystem
     }
     if (p > 0) {  // v_p was computed with the scale of a_{p−1}, divided by p
       scale += detail::abs_values(along.A[0]) * Vec<S>::Constant(x.n(), S(motion_scale[p - 1] / S(p)));
-    } else {  // order 0 is A qd itself: the snapshot's scale, with its floor (MATH.md §6)
+    } else {  // order 0 is A qd itself: the snapshot's scale, with its floor (docs/conventions.md §6)
       for (Eigen::Index i = 0; i < k; ++i) scale[i] = x.velocity_scale(static_cast<std::size_t>(i));
     }
     jet.velocity.push_back(std::move(w));

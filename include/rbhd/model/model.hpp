@@ -1,4 +1,4 @@
-// rbhd — the model concept and the snapshot every component reads (MATH.md §1).
+// rbhd — the model concept and the snapshot every component reads (docs/conventions.md §1).
 #pragma once
 
 #include "rbhd/core/constraints.hpp"
@@ -13,10 +13,10 @@
 namespace rbhd {
 
 /// How a tangential row whose normal is in the mode but which is not itself in it behaves
-/// (MATH.md §4): Coulomb sliding (default), or the chapter's literal flow (4) with no sliding force.
+/// (docs/conventions.md §4): Coulomb sliding (default), or the chapter's literal flow (4) with no sliding force.
 enum class SlidingFriction { coulomb, none };
 
-/// Direction s_i ∈ {−1, +1} of each sliding tangential row, by constraint index (MATH.md §4).
+/// Direction s_i ∈ {−1, +1} of each sliding tangential row, by constraint index (docs/conventions.md §4).
 using Slip = std::map<std::size_t, int>;
 
 template <class S> struct State {
@@ -38,7 +38,7 @@ template <class S> struct Input {
 ///  - `rows_dot_qd(q, qd)` Ȧ(q, qd) qd;                    - `friction(i)` μ_i (0 for normals);
 ///  - `sliding_friction()`;
 ///  - `constant_along_flow`: true when M, A, f and Ȧ qd do not change along any flow (polyhedral
-///    models with constant input), so trending orders are decided exactly at order 0 (MATH.md §5).
+///    models with constant input), so trending orders are decided exactly at order 0 (docs/conventions.md §5).
 /// Optionally, `along(t₀, u, q, qd)` → ModelJet: the model along a curve given by its Taylor
 /// coefficients, from which the guard reads trends beyond order 0 (LagrangianModel provides it).
 template <class Mdl>
@@ -60,7 +60,7 @@ concept Model = Scalar<typename Mdl::Scalar> &&
       { Mdl::constant_along_flow } -> std::convertible_to<bool>;
     };
 
-/// The model along a curve through a state (MATH.md §5, trending orders): entry p of each list is the
+/// The model along a curve through a state (docs/conventions.md §5, trending orders): entry p of each list is the
 /// coefficient of t^p of M(q(t)), of f = Y − C qd − N at (t₀ + t, q(t), qd(t), u), and of A(q(t)).
 template <class S> struct ModelJet {
   std::vector<Mat<S>> M;
@@ -68,7 +68,7 @@ template <class S> struct ModelJet {
   std::vector<Mat<S>> A;
 };
 
-/// Floors of the zero tests of gaps and velocities (MATH.md §6): in gap_scale and velocity_scale,
+/// Floors of the zero tests of gaps and velocities (docs/conventions.md §6): in gap_scale and velocity_scale,
 /// each |q_j| counts at least `q` and each |qd_j| at least `qd`. Zero (the default) for a user's
 /// input, which is tested strictly; an execution sets them from its own scales, so that a velocity
 /// that is zero at rest, which has no scale of its own, is tested against the run's velocities.

@@ -1,4 +1,4 @@
-// rbhd — executions: the loop (MATH.md §6; the method in rbhd/hybrid/simulate.hpp).
+// rbhd — executions: the loop (docs/conventions.md §6; the method in rbhd/hybrid/simulate.hpp).
 //
 //   run:     check the user's start state strictly, set the run's scales, settle at t0, then arcs
 //            until `until` or a stop;

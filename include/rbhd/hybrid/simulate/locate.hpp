@@ -1,4 +1,4 @@
-// rbhd — executions: locating events on a step's dense output (MATH.md §6; proofs/simulate_method.md (a)).
+// rbhd — executions: locating events on a step's dense output (docs/conventions.md §6; proofs/simulate_method.md (a)).
 //
 // Each step is cut into pieces; in each piece a watched function that is clearly below zero at the
 // end is located by TOMS 748 to the scalar's precision. A gap or sliding velocity whose derivative

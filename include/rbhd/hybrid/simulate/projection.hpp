@@ -1,4 +1,4 @@
-// rbhd — executions: the projection onto the constraint manifold of a mode (MATH.md §6), the drift
+// rbhd — executions: the projection onto the constraint manifold of a mode (docs/conventions.md §6), the drift
 // correction after a step and the snap of every state a guard, an event or a domain test reads.
 //
 // q is moved by Newton steps along M⁻¹A_Zᵀ onto {a_Z(q) = 0}, and qd M-orthogonally onto ker A_Z (the
@@ -17,7 +17,7 @@
 
 namespace rbhd::detail {
 
-/// The run's scales (MATH.md §6; proofs/simulate_method.md (f)), the floors of every zero test inside an execution: |q_j| counts at
+/// The run's scales (docs/conventions.md §6; proofs/simulate_method.md (f)), the floors of every zero test inside an execution: |q_j| counts at
 /// least L = the largest |q_j| and |a_k| at the start; |qd_j| at least the largest initial |qd_j|,
 /// the speed |q̈₀|·(until − t0) the free acceleration q̈₀ = M⁻¹f reaches over the run, and √(|q̈₀| L),
 /// the speed of a fall through L.

@@ -1,4 +1,4 @@
-// rbhd — executions: the watched functions of an arc in mode I (MATH.md §6). Each event is a watched
+// rbhd — executions: the watched functions of an arc in mode I (docs/conventions.md §6). Each event is a watched
 // function reaching zero from above:
 //   impact         a_k(q) of a normal k ∉ I                        (derivative A_k qd);
 //   liftoff        λ_k of a normal k ∈ I;

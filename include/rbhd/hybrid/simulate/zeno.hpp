@@ -1,4 +1,4 @@
-// rbhd — executions: accumulating impacts (Zeno, MATH.md §6; proofs/simulate_method.md (e)).
+// rbhd — executions: accumulating impacts (Zeno, docs/conventions.md §6; proofs/simulate_method.md (e)).
 //
 // Impact instants t_1 < … < t_n whose intervals Δ_j = t_j − t_{j−1} shrink geometrically (ratios
 // r_j = Δ_j/Δ_{j−1} in (0, 0.99] over a window) accumulate at t∞ = t_n + Σ_{j>n} Δ_j. The tail is
@@ -62,7 +62,7 @@ std::optional<AccumulationBracket<S>> zeno_bracket(const std::vector<S>& instant
 }
 
 namespace detail {
-/// The limit mode of accumulating impacts (MATH.md §6): every normal touching at `now` (the state
+/// The limit mode of accumulating impacts (docs/conventions.md §6): every normal touching at `now` (the state
 /// after the last impact), with each of its tangential rows whose velocity after the impacts shrinks —
 /// zero, or at most 1.001·speed_ratio times its larger value one or two impacts before (`after`: the
 /// states after the last impacts, newest first; `at` snapshots one of them).
