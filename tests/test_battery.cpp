@@ -40,20 +40,8 @@ std::vector<Scene> subset() {
 
 class Battery : public ::testing::TestWithParam<Scene> {};
 
-/// Scenes of the subset that fail on the current simulator: open bugs, listed in the README's battery
-/// section with their command lines, reported as skipped (not passed) until fixed. Remove an entry
-/// when its bug is fixed; the benchmark `rbhd_battery` runs them all regardless.
-const std::map<std::string, std::string> open_bugs = {
-    {"box#45", "runs for minutes after landing on TR (a long run, not yet understood)"},
-    {"rod#126", "no_admissible_mode from A,At that the mp100 guard contradicts (it admits {A})"},
-    {"rocking#241", "a stick_to_slip of Rt whose look-ahead guard still admits R,Rt (with until T′ only)"},
-};
-
 TEST_P(Battery, EndsMeaningfullyWithoutEnergyGainPenetrationOrDependenceOnUntil) {
   const Scene& s = GetParam();
-  const std::string key = s.family + "#" + std::to_string(s.index);
-  if (const auto bug = open_bugs.find(key); bug != open_bugs.end() && s.scalar == "double")
-    GTEST_SKIP() << "open bug: " << key << ": " << bug->second << "\n  " << s.command("examples/models");
   const Outcome o = run(s, RBHD_MODELS);
   for (const auto& f : o.failures)
     ADD_FAILURE() << s.name() << ": " << f.check << ": " << f.reason << "\n  " << s.command("examples/models")

@@ -243,5 +243,30 @@ TYPED_TEST(SimulateChapter, ZenoAccumulationOfGeometricInstants) {
   EXPECT_FALSE(zeno_accumulation(chapter, 3).has_value());
 }
 
+// A point driven into corner 23 by u = (2, −12) from (1/8, −0.35): impacts alternate between walls 3 and
+// 2, a long interval after 3 and a short one after 2, so the intervals shrink geometrically every
+// second impact (stride 2, proofs/simulate_method.md (g)). The run ends with zeno and a bracket of
+// t∞ at most 1e-6 wide; it used to run on for ever (found by the Python properties).
+TYPED_TEST(SimulateChapter, CornerZenoAlternatingWalls) {
+  using S = TypeParam;
+  const auto m = chapter_example<S>();
+  const auto& K = m.constraints();
+  const auto r = simulate(m, Mode(), State<S>{v2<S>(v<S>("1/8"), v<S>("-0.35")), v2<S>(v<S>("-1/3"), S(0))},
+                          constant(v2<S>(S(2), S(-12))), S(1.9));
+  ASSERT_EQ(r.status, SimulationStatus::zeno) << r.message;
+  ASSERT_TRUE(r.accumulation.has_value());
+  ASSERT_GE(r.events.size(), 6u);
+  const std::size_t n = r.events.size();
+  EXPECT_EQ(K.label(r.events[n - 1].to) + K.label(r.events[n - 2].to), K.label(r.events[n - 3].to) + K.label(r.events[n - 4].to));
+  EXPECT_LE(r.events.back().t, r.accumulation->upper);
+  EXPECT_LE(S(r.accumulation->upper - r.accumulation->lower), S(S(1e-6) * r.accumulation->upper));
+  // Every second interval shrinks by the same ratio ρ < 1: t∞ = t_n + Δ ρ/(1 − ρ) lies in the bracket.
+  const auto dt = [&](std::size_t k) { return S(r.events[k].t - r.events[k - 2].t); };
+  const S rho = dt(n - 1) / dt(n - 3), t_inf = r.events[n - 1].t + dt(n - 1) * rho / (S(1) - rho);
+  EXPECT_LT(rho, S(1));
+  EXPECT_LE(r.accumulation->lower, S(t_inf + S(1e-9)));
+  EXPECT_GE(r.accumulation->upper, S(t_inf - S(1e-9)));
+}
+
 }  // namespace
 }  // namespace rbhd::testing

@@ -74,9 +74,10 @@ template <Model Mdl> class Execution {
   Projector<Mdl> project_{m_, {}};
   Slip slip_;                 // slip of the current arc
   bool stopped_ = false;
+  std::size_t stalls_ = 0;    // consecutive arcs that ended at their own start
   std::vector<S> instants_;   // distinct impact instants, for Zeno
-  S speed_ratio_ = S(1);      // speed after the last impact over the one before
-  S last_kinetic_ = S(0);     // kinetic energy after the last impact
+  std::vector<S> kinetics_;   // kinetic energy after the impact at each of them
+  S speed_ratio_ = S(1);      // speed after the last impact over the one `stride` impacts before
   S t0_ = S(0);
   std::chrono::steady_clock::time_point wall_;
 
@@ -165,8 +166,16 @@ template <Model Mdl> class Execution {
         if (!found) a = b;
       }
       if (found) {
+        // An arc that ends where it began, again and again: the guard keeps the mode while its flow
+        // crosses a watch at once. Bounded like a chain, so a run never spins at one instant.
+        stalls_ = found->t == r_.arcs.back().t0 ? stalls_ + 1 : 0;
+        if (stalls_ > 1 && !instants_.empty() && !(instants_.back() < found->t) && unresolved_impacts()) return;
+        RBHD_THROW_UNLESS(stalls_ <= 2 * K_.size() + 2, "step_failure",
+                          "at t = " << to_string(found->t) << " the guard keeps mode " << K_.label(r_.mode) << " while its flow's "
+                                    << to_string(w[found->watch].cause) << " of '" << K_[w[found->watch].constraint].name
+                                    << "' crosses zero at once");
         record_until(next_output, found->t, dense);
-        event(*found, dense(found->t), w, b, dense, at);
+        event(*found, dense(found->t), w, b, dense);
         return;
       }
       record_until(next_output, tb, dense);
@@ -200,8 +209,8 @@ template <Model Mdl> class Execution {
 
   /// The event `found` of watch set `w` with state x, in the piece that ended at probe `b`: the state
   /// snapped; a look-ahead for force events; then the guard decides.
-  template <class Dense, class At>
-  void event(const Found<S>& found, State<S> x, const std::vector<Watch>& w, const Probe<S>& b, const Dense& dense, const At& at) {
+  template <class Dense>
+  void event(const Found<S>& found, State<S> x, const std::vector<Watch>& w, const Probe<S>& b, const Dense& dense) {
     const S te = found.t;
     r_.arcs.back().t1 = te;
     const Watch& c = w[found.watch];
@@ -210,17 +219,23 @@ template <Model Mdl> class Execution {
     // I's flow where the crossing function is clearly negative, −η (proofs/simulate_method.md (c)).
     std::optional<std::pair<S, State<S>>> ahead;
     if (!has_derivative(c)) {
+      // The guard reads projected states, so the look-ahead is located on them too: at a loose
+      // tolerance the dense output's drift moves λ by more than η.
       const std::size_t i = found.watch;
+      const auto on_manifold = [&](const S& t) {
+        State<S> y = dense(t);
+        project_.onto(t, input(t), y, r_.mode);
+        return std::pair<S, State<S>>{t, std::move(y)};
+      };
+      const auto crossing = [&](const std::pair<S, State<S>>& y) { return S(probe_at(y.first, y.second, w).g[i]); };
       using std::sqrt;
       const S eta = sqrt(S(std::numeric_limits<S>::epsilon())) * (S(1) + b.zero[i] / Tolerance<S>::relative());
-      S tl = b.t;
-      if (b.g[i] < -eta) {
-        const S pe = here.g[i] + eta;
-        if (pe > S(0)) tl = locate([&](const S& t) { return S(at(t).g[i] + eta); }, te, b.t, pe, S(b.g[i] + eta));
+      ahead.emplace(on_manifold(b.t));
+      const S gb = crossing(*ahead) + eta;
+      if (gb < S(0)) {
+        const S pe = crossing(on_manifold(te)) + eta;
+        if (pe > S(0)) ahead.emplace(on_manifold(locate([&](const S& t) { return S(crossing(on_manifold(t)) + eta); }, te, b.t, pe, gb)));
       }
-      State<S> xl = dense(tl);
-      project_.onto(tl, input(tl), xl, r_.mode);
-      ahead.emplace(tl, std::move(xl));
     }
     if (c.cause == EventCause::impact) {
       // Simultaneous impacts: every inactive gap whose root is te to the scalar's precision
@@ -274,7 +289,7 @@ template <Model Mdl> class Execution {
       // A force event is an order-0 tie (λ_k = 0 and the gap's acceleration 0): the first-order trend
       // decides, read by the guard at the look-ahead state on I's flow. A chain at such an instant has
       // no impact, so its resets are identities and every step of it is decided there too.
-      if (chain == 0 && ahead && g.kind == Case::non_impulsive && g.stays) by_trend = true;
+      if (chain == 0 && ahead && g.kind == Case::non_impulsive) by_trend = true;
       if (by_trend) {
         GuardResult<S> later = guard(snap(ahead->first, ahead->second), r_.mode, 0);
         RBHD_THROW_UNLESS(chain > 0 || !later.stays, "step_failure",
@@ -341,27 +356,55 @@ template <Model Mdl> class Execution {
   /// until the bracket of t∞ is `zeno_width` narrow, then stop or continue past the limit.
   void impact_instant(const Event<S>& e) {
     if (!instants_.empty() && !(instants_.back() < e.t)) return;
-    using std::sqrt;
-    const S now = kinetic(e.q, e.qd_plus);
-    speed_ratio_ = last_kinetic_ > S(0) ? S(sqrt(S(now / last_kinetic_))) : S(1);
-    last_kinetic_ = now;
     instants_.push_back(e.t);
-    const auto z = zeno_bracket(instants_, speed_ratio_, o_.zeno_window);
+    kinetics_.push_back(kinetic(e.q, e.qd_plus));
+    std::vector<S> seen;
+    const auto z = bracket(o_.zeno_window, seen);
     if (!z || until_ < z->lower) return;
     const S width = z->upper - z->lower, size = std::max(abs_value(z->upper), S(z->upper - t0_));
-    const std::size_t n = instants_.size();
+    const std::size_t n = seen.size();
     // Narrow enough, or the intervals are down to the instants' own precision (nothing more to learn).
-    const S last = instants_[n - 1] - instants_[n - 2];
-    const bool resolved = width <= o_.zeno_width * size ||
-                          last < S(S(std::numeric_limits<S>::epsilon()) * S(1 << 20) * (S(1) + abs_value(e.t)));
-    if (!resolved) return;
+    const S last = seen[n - 1] - seen[n - 2];
+    if (width <= o_.zeno_width * size || last < S(S(std::numeric_limits<S>::epsilon()) * S(1 << 20) * (S(1) + abs_value(e.t))))
+      accumulate(*z);
+  }
+
+  /// The bracket of t∞ from the impact instants over `window` intervals. Impacts that alternate
+  /// between two contacts (a point driven into a corner: a long interval after one wall, a short one
+  /// after the other) shrink geometrically every second impact, so the instants are read with
+  /// stride 1, then 2 (`seen`: the instants read).
+  std::optional<AccumulationBracket<S>> bracket(int window, std::vector<S>& seen) {
+    using std::sqrt;
+    for (std::size_t stride = 1; stride <= 2; ++stride) {
+      seen.clear();
+      for (std::size_t k = (instants_.size() - 1) % stride; k < instants_.size(); k += stride) seen.push_back(instants_[k]);
+      const std::size_t n = kinetics_.size();
+      const S before = n > stride ? kinetics_[n - 1 - stride] : S(0);
+      speed_ratio_ = before > S(0) ? S(sqrt(S(kinetics_.back() / before))) : S(1);
+      if (auto z = zeno_bracket(seen, speed_ratio_, window)) return z;
+    }
+    return std::nullopt;
+  }
+
+  /// t∞ ∈ z: stop with zeno, or go on from the limit.
+  void accumulate(const AccumulationBracket<S>& z) {
     r_.accumulation = z;
-    r_.accumulation_time = S((z->lower + z->upper) / S(2));
-    if (o_.zeno == ZenoPolicy::stop || until_ < z->upper) {
-      stop(SimulationStatus::zeno, "impacts accumulate at t∞ ∈ [" + to_string(z->lower) + ", " + to_string(z->upper) + "]");
+    r_.accumulation_time = S((z.lower + z.upper) / S(2));
+    if (o_.zeno == ZenoPolicy::stop || until_ < z.upper) {
+      stop(SimulationStatus::zeno, "impacts accumulate at t∞ ∈ [" + to_string(z.lower) + ", " + to_string(z.upper) + "]");
       return;
     }
     to_limit(*r_.accumulation_time);
+  }
+
+  /// An arc ended where it began twice after an impact at this instant: the impacts come faster than
+  /// the run resolves them (their velocities are down to its tolerance). If the last instants shrink
+  /// geometrically (a window of 3), t∞ is bracketed from them and the run goes on as for zeno.
+  bool unresolved_impacts() {
+    std::vector<S> seen;
+    const auto z = instants_.size() >= 4 ? bracket(3, seen) : std::nullopt;
+    if (z) accumulate(*z);
+    return z.has_value();
   }
 
   /// The limit of accumulating impacts at t∞ (zeno.hpp, limit_mode): q projected onto the limit
@@ -382,7 +425,7 @@ template <Model Mdl> class Execution {
     r_.x.q = x.q;
     r_.t = t_inf;  // the tail [t_n, t∞] holds the infinitely many impacts: no arc is recorded for it
     instants_.clear();
-    last_kinetic_ = S(0);
+    kinetics_.clear();
     record(EventCause::zeno_limit, std::nullopt, Case::non_impulsive, c, R);
   }
 };

@@ -4,7 +4,8 @@
 // end is located by TOMS 748 to the scalar's precision. A gap or sliding velocity whose derivative
 // goes from negative to positive inside a piece has its minimum located too; if it is below zero
 // there, the crossing before it is the event, so a dip below zero and back within one step (grazing)
-// is found although both ends are positive.
+// is found although both ends are positive; one that starts at zero and rises first is found after
+// its maximum.
 #pragma once
 
 #include "rbhd/hybrid/simulate/watch.hpp"
@@ -40,7 +41,17 @@ std::optional<Found<S>> scan(const At& at, const std::vector<Watch>& w, const Pr
   for (std::size_t i = 0; i < w.size(); ++i) {
     std::optional<S> t;
     if (b.g[i] < -b.zero[i]) {  // clearly below zero at b
-      t = a.g[i] > S(0) ? locate(value(i), a.t, b.t, a.g[i], b.g[i]) : a.t;
+      if (a.g[i] > S(0)) {
+        t = locate(value(i), a.t, b.t, a.g[i], b.g[i]);
+      } else if (has_derivative(w[i]) && a.dg[i] > S(0) && b.dg[i] < S(0)) {
+        // Zero at a (it has just left zero, e.g. a corner lifting off the floor at an impact of
+        // another) and rising: it crosses down after its maximum, unless it never rose above zero.
+        const S tm = locate([&](const S& t) { return S(at(t).dg[i]); }, a.t, b.t, a.dg[i], b.dg[i]);
+        const Probe<S> pm = at(tm);
+        t = pm.g[i] > S(0) ? locate(value(i), tm, b.t, pm.g[i], b.g[i]) : a.t;
+      } else {
+        t = a.t;
+      }
     } else if (has_derivative(w[i]) && a.g[i] > S(0) && a.dg[i] < S(0) && b.dg[i] > S(0)) {
       // A minimum inside the piece, where the derivative vanishes: below zero there → a crossing
       // before it, which end-point signs alone would miss (grazing).
