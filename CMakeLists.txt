@@ -13,6 +13,15 @@ option(RBHD_WERROR "Treat warnings in project code as errors (CI turns it on; of
 option(RBHD_CHECKED "Keep RBHD_ASSERT invariants on in optimised builds (the tests use this)" ON)
 option(RBHD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RBHD_TESTS "Build the tests" ON)
+# The Python module `rbhd` (docs/python.md): on when pybind11 and the Python 3 development files are found.
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(Python_FOUND AND pybind11_FOUND)
+  set(RBHD_PYTHON_DEFAULT ON)
+else()
+  set(RBHD_PYTHON_DEFAULT OFF)
+endif()
+option(RBHD_PYTHON "Build the Python module rbhd (python/, docs/python.md)" ${RBHD_PYTHON_DEFAULT})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -109,6 +118,12 @@ configure_package_config_file(cmake/rbhdConfig.cmake.in ${CMAKE_CURRENT_BINARY_D
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rbhdConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rbhdConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/rbhdConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rbhd)
+
+# The Python module links the two libraries into a shared object, so they are position independent.
+if(RBHD_PYTHON)
+  set_target_properties(rbhd rbhd_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+endif()
 
 if(RBHD_TESTS)
   enable_testing()

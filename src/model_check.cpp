@@ -86,7 +86,7 @@ template <class S, class W> void check_op(const ModelSpec& spec, W& w) {
 }
 
 #define RBHD_CHECK_OP(S)                                   \
-  template void check_op<S, TreeWriter>(const ModelSpec&, TreeWriter&); \
+  template void check_op<S, AnswerWriter>(const ModelSpec&, AnswerWriter&); \
   template void check_op<S, TextWriter>(const ModelSpec&, TextWriter&);
 RBHD_CHECK_OP(double)
 RBHD_CHECK_OP(mp50)

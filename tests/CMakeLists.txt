@@ -105,3 +105,15 @@ if(NOT RBHD_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   gtest_discover_tests(rbhd_fuzz_asan DISCOVERY_TIMEOUT 60 TEST_PREFIX "asan."
     PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=2000 seed=20261213;ASAN_OPTIONS=detect_leaks=1")
 endif()
+
+# The Python module's tests (python/tests, pytest and Hypothesis) and its example script, with the
+# module and the command line from this build.
+if(RBHD_PYTHON)
+  set(rbhd_python_env "PYTHONPATH=$<TARGET_FILE_DIR:rbhd_python>" "RBHD=$<TARGET_FILE:rbhd_cli>"
+      "RBHD_MODELS=${PROJECT_SOURCE_DIR}/examples/models")
+  add_test(NAME python_tests COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  add_test(NAME python_example COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/chapter.py
+           ${CMAKE_CURRENT_BINARY_DIR}/python_chapter.png)
+  set_tests_properties(python_tests python_example PROPERTIES ENVIRONMENT "${rbhd_python_env}" TIMEOUT 120)
+  set_tests_properties(python_example PROPERTIES PASS_REGULAR_EXPRESSION "reached_time")
+endif()

@@ -9,12 +9,14 @@
 //   - JsonRequest: a nlohmann::json tree (Oracle::answer, and every line the fast way does not take),
 //     with the checks and messages of docs/protocol.md §4.
 // Writing. Each op writes its answer once, to a writer: TextWriter appends JSON text directly (the
-// query path), TreeWriter builds the nlohmann::json that Oracle::answer returns. Keys are written in
+// query path); the general way writes to an AnswerWriter (rbhd/io/answer_writer.hpp), TreeWriter
+// building the nlohmann::json that Oracle::answer returns. Keys are written in
 // increasing byte order, the order of a nlohmann::json object, so both give the same text (checked in
 // RBHD_CHECKED builds). Numbers in double: shortest round trip by std::to_chars, in
 // nlohmann::json::dump's layout ("1.0", "0.0001", "1e+16"); other scalars as strings.
 #pragma once
 
+#include "rbhd/io/answer_writer.hpp"
 #include "rbhd/io/model_file.hpp"
 #include "rbhd/model/model.hpp"
 
@@ -120,33 +122,30 @@ class TextWriter {
   std::array<std::string_view, 32> last_key_;  // per depth (RBHD_CHECKED): the keys of an object increase
 };
 
-class TreeWriter {
+/// The general writer's nlohmann::json tree (Oracle::answer).
+class TreeWriter final : public AnswerWriter {
  public:
-  explicit TreeWriter(const Names& names) : names_(names) {}
+  explicit TreeWriter(const Names& names) : AnswerWriter(names.K) {}
   json take() { return std::move(result_); }
 
-  void begin_object() { open(json::object()); }
-  void end_object() { close(); }
-  void begin_array() { open(json::array()); }
-  void end_array() { close(); }
-  void key(std::string_view k) { key_ = k; }
-  void key(std::size_t constraint) { key_ = names_.K[constraint].name; }
-  void constraint(std::size_t k) { put(names_.K[k].name); }
-  void string(std::string_view s) { put(std::string(s)); }
-  void boolean(bool b) { put(b); }
-  void null() { put(nullptr); }
-  void integer(std::int64_t i) { put(i); }
-  void unsigned_integer(std::uint64_t u) { put(u); }
-  template <class S> void number(const S& x) {
-    if constexpr (std::is_same_v<S, double>) put(x);
-    else put(to_string(x));
-  }
+  using AnswerWriter::key;
+  void begin_object() override { open(json::object()); }
+  void end_object() override { close(); }
+  void begin_array() override { open(json::array()); }
+  void end_array() override { close(); }
+  void key(std::string_view k) override { key_ = k; }
+  void string(std::string_view s) override { put(std::string(s)); }
+  void boolean(bool b) override { put(b); }
+  void null() override { put(nullptr); }
+  void integer(std::int64_t i) override { put(i); }
+  void unsigned_integer(std::uint64_t u) override { put(u); }
+  void real(double x) override { put(x); }
+  void digits(std::string_view text) override { put(std::string(text)); }
 
  private:
   void put(json v);
   void open(json v);
   void close();
-  const Names& names_;
   std::string key_;
   std::vector<std::pair<std::string, json>> open_;  // open containers with the key each goes under
   json result_;

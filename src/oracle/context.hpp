@@ -1,6 +1,6 @@
 // What the oracle's ops share: the model spec, its models in each scalar (built on first use), the
 // witness search of a nonlinear model's modes, and K's names for the writers. Each op reads its
-// request from R (JsonRequest or FastRequest) and writes its answer to W (TreeWriter or TextWriter),
+// request from R (JsonRequest or FastRequest) and writes its answer to W (AnswerWriter or TextWriter),
 // src/oracle/codec.hpp; the dispatch is src/oracle/oracle.cpp.
 #pragma once
 
@@ -80,7 +80,7 @@ template <class S, class W> void check_op(const ModelSpec& spec, W& w);
 
 /// Instantiates op(S, R, W) for every scalar with the two (reader, writer) pairs the oracle uses.
 #define RBHD_ORACLE_OP(op, S)                                                                        \
-  template void op<S, JsonRequest, TreeWriter>(Context&, const JsonRequest&, TreeWriter&);         \
+  template void op<S, JsonRequest, AnswerWriter>(Context&, const JsonRequest&, AnswerWriter&);     \
   template void op<S, FastRequest, TextWriter>(Context&, const FastRequest&, TextWriter&);
 #define RBHD_ORACLE_OPS(op) RBHD_ORACLE_OP(op, double) RBHD_ORACLE_OP(op, mp50) RBHD_ORACLE_OP(op, mp100) RBHD_ORACLE_OP(op, rational)
 

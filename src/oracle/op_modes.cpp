@@ -100,7 +100,7 @@ template <class S, class R, class W> void achievable_op(Context& c, const R& r, 
 }
 
 #define RBHD_MODES_OP(S)                                                                                       \
-  template void modes_op<S, JsonRequest, TreeWriter>(Context&, std::string_view, const JsonRequest&, TreeWriter&); \
+  template void modes_op<S, JsonRequest, AnswerWriter>(Context&, std::string_view, const JsonRequest&, AnswerWriter&); \
   template void modes_op<S, FastRequest, TextWriter>(Context&, std::string_view, const FastRequest&, TextWriter&);
 RBHD_MODES_OP(double)
 RBHD_MODES_OP(mp50)

@@ -69,25 +69,34 @@ Oracle::~Oracle() = default;
 const ModelSpec& Oracle::spec() const { return impl_->spec; }
 void Oracle::on_progress(std::function<void(const std::string&, std::size_t)> f) { impl_->progress = std::move(f); }
 
-nlohmann::json Oracle::answer(const nlohmann::json& request) {
+void Oracle::write(const nlohmann::json& request, AnswerWriter& w) {
   using oracle::json;
-  json id = request.is_object() && request.contains("id") ? request["id"] : json();
-  json out;
   try {
     RBHD_THROW_UNLESS(request.is_object(), "parse_error", "a request is a JSON object");
     RBHD_THROW_UNLESS(request.contains("op") && request["op"].is_string(), "unknown_op", "the request needs \"op\"");
     const std::string op = request["op"].get<std::string>();
     const std::string scalar = request.value("scalar", std::string("double"));
-    oracle::TreeWriter w(impl_->names);
     oracle::answer_op(*impl_, op, scalar, oracle::JsonRequest(request), w);
+  } catch (const Error&) {
+    throw;
+  } catch (const json::exception& e) {
+    throw Error("parse_error", e.what());
+  } catch (const std::exception& e) {  // an internal invariant: report it, keep the stream going
+    throw Error("internal_error", e.what());
+  }
+}
+
+nlohmann::json Oracle::answer(const nlohmann::json& request) {
+  using oracle::json;
+  json id = request.is_object() && request.contains("id") ? request["id"] : json();
+  json out;
+  try {
+    oracle::TreeWriter w(impl_->names);
+    write(request, w);
     out = w.take();
     out["ok"] = true;
   } catch (const Error& e) {
     out = oracle::error(e.code(), e.what());
-  } catch (const json::exception& e) {
-    out = oracle::error("parse_error", e.what());
-  } catch (const std::exception& e) {  // an internal invariant: report it, keep the stream going
-    out = oracle::error("internal_error", e.what());
   }
   if (!id.is_null()) out["id"] = id;
   return out;

@@ -2,6 +2,7 @@
 // object, for every op and scalar. The command line (src/cli/main.cpp) is a thin shell around it.
 #pragma once
 
+#include "rbhd/io/answer_writer.hpp"
 #include "rbhd/io/model_file.hpp"
 
 #include <functional>
@@ -22,6 +23,10 @@ class Oracle {
   /// The answer to one request: {"ok": true, …} or {"ok": false, "error": {code, message}}, with the
   /// request's "id" echoed. Never throws for a bad request.
   nlohmann::json answer(const nlohmann::json& request);
+  /// The answer's fields (all but "ok" and "id") to `w`, the general way of answer(), which is
+  /// this with a writer of nlohmann::json. A bad request throws rbhd::Error with the code answer()
+  /// would give (parse_error for a field of the wrong JSON type, internal_error for a failed invariant).
+  void write(const nlohmann::json& request, AnswerWriter& w);
   /// The same for one line of text (a malformed line is a parse_error answer).
   nlohmann::json answer_line(const std::string& line);
   /// The same as JSON text appended to `out` (no newline), byte for byte json_text(answer_line(line)).

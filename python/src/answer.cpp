@@ -1,0 +1,80 @@
+// The tape played back into Python values, and simulate's trajectory as columns (python/src/answer.hpp).
+#include "answer.hpp"
+
+#include <pybind11/numpy.h>
+
+#include <cmath>
+
+namespace rbhd::python {
+
+namespace py = pybind11;
+
+namespace {
+
+py::object fraction(std::string_view text) {  // "p/q" or "p": Fraction(p, q) of the two ints
+  static const py::object* Fraction = new py::object(py::module_::import("fractions").attr("Fraction"));
+  const std::size_t slash = text.find('/');
+  const auto integer = [](std::string_view s) {
+    return py::reinterpret_steal<py::object>(PyLong_FromString(std::string(s).c_str(), nullptr, 10));
+  };
+  if (slash == std::string_view::npos) return (*Fraction)(integer(text));
+  return (*Fraction)(integer(text.substr(0, slash)), integer(text.substr(slash + 1)));
+}
+
+}  // namespace
+
+py::object Tape::value(bool rational) const {
+  std::size_t at = 0;
+  return value(at, rational);
+}
+
+py::object Tape::value(std::size_t& at, bool rational) const {
+  const Token& t = tokens_[at++];
+  switch (t.kind) {
+    case Kind::begin_object: {
+      py::dict d;
+      while (tokens_[at].kind != Kind::end) {
+        py::str k(tokens_[at++].text);
+        d[k] = value(at, rational);
+      }
+      ++at;
+      return std::move(d);
+    }
+    case Kind::begin_array: {
+      py::list l;
+      while (tokens_[at].kind != Kind::end) l.append(value(at, rational));
+      ++at;
+      return std::move(l);
+    }
+    case Kind::string: return py::str(t.text);
+    case Kind::boolean: return py::bool_(t.i != 0);
+    case Kind::integer: return py::int_(t.i);
+    case Kind::unsigned_integer: return py::int_(t.u);
+    case Kind::real: return std::isfinite(t.x) ? py::object(py::float_(t.x)) : py::none();  // JSON: null
+    case Kind::digits: return rational ? fraction(t.text) : py::object(py::str(t.text));
+    case Kind::null: return py::none();
+    case Kind::end:
+    case Kind::key: break;
+  }
+  throw std::logic_error("rbhd: a malformed answer tape");  // the ops write well-formed answers
+}
+
+py::dict trajectory_columns(const py::list& points) {
+  py::list t, j, q, qd, gaps, mode, lambda;
+  bool floats = true;
+  for (py::handle p : points) {
+    t.append(p["t"]), j.append(p["j"]), q.append(p["q"]), qd.append(p["qd"]), gaps.append(p["gaps"]);
+    mode.append(p["mode"]), lambda.append(p["lambda"]);
+    floats = floats && PyFloat_Check(p["t"].ptr());
+  }
+  const py::module_ np = py::module_::import("numpy");
+  const py::object dtype = floats ? np.attr("float64") : py::object(py::str("object"));
+  const auto array = [&](const py::list& l) { return np.attr("array")(l, py::arg("dtype") = dtype); };
+  py::dict c;
+  c["t"] = array(t), c["q"] = array(q), c["qd"] = array(qd), c["gaps"] = array(gaps);
+  c["j"] = np.attr("array")(j, py::arg("dtype") = np.attr("int64"));
+  c["mode"] = mode, c["lambda"] = lambda;
+  return c;
+}
+
+}  // namespace rbhd::python

@@ -1,0 +1,89 @@
+"""Properties a simulator tester would write, one per component, over random chapter states
+(chapter_states.py), exact in rational except for simulate."""
+from fractions import Fraction
+
+import pytest
+from hypothesis import assume, given, strategies as st
+
+import rbhd
+from chapter_states import GRADIENT, gap_scales, gaps, inputs, states, touching
+from conftest import CHAPTER
+
+EPS = 2.0**-52
+
+
+@pytest.fixture(scope="module", params=["1", "3"])
+def model(request):
+    """The chapter with mass m = 1 and m = 3 (energies scale with m, so both must hold)."""
+    return rbhd.Model(CHAPTER, params={"m": request.param}), Fraction(request.param)
+
+
+def kinetic(m, qd):
+    return Fraction(m) / 2 * (qd[0] ** 2 + qd[1] ** 2)  # M = m·I
+
+
+@given(states(), st.data())
+def test_reset_lands_on_the_new_mode_and_never_gains_energy(model, state, data):
+    """R_I,J (9): A_J qd⁺ = 0 (and (q, qd⁺) ∈ D_J), q unchanged, and T(qd⁺) ≤ T(qd⁻): a plastic impact
+    dissipates; the impulse pushes (P̂ ≥ 0 on J's normals)."""
+    model, m = model
+    mode, q, qd = state
+    T = touching(q)
+    J = data.draw(st.sampled_from([[k] for k in T] + ([T] if len(T) == 2 else [])) if T else st.just([]), label="to")
+    r = model.reset(mode, J, q, qd, scalar="rational")
+    qd_plus = r["qd"]
+    assert r["q"] == q
+    for k in J:
+        a, b = GRADIENT[k]
+        assert a * qd_plus[0] + b * qd_plus[1] == 0
+    assert model.domain(J, q, qd_plus, scalar="rational")["in_domain"]
+    assert kinetic(m, qd_plus) <= kinetic(m, qd)
+    assert all(p >= 0 for p in r["impulse"].values())
+
+
+@given(states(), inputs)
+def test_frictionless_guard_has_exactly_one_admissible_element(model, state, u):
+    """The chapter is frictionless: the guard's admissible set (5)-(8) is a single mode, `stays` says
+    whether it is the mode itself and `next` lists it otherwise."""
+    model, _ = model
+    mode, q, qd = state
+    g = model.guard(mode, q, qd, u=u, scalar="rational")
+    assert g["trend_decided"]
+    (c,) = g["admissible"]
+    assert g["stays"] == (c["mode"] == mode)
+    assert g["next"] == ([] if g["stays"] else [c["mode"]])
+    assert set(c["mode"]) <= set(touching(q))
+
+
+@given(states(), inputs)
+def test_guard_candidate_is_the_reset_then_the_flow(model, state, u):
+    """An impulsive guard's candidate J gives qd⁺ = R_I,J(q, qd); a non-impulsive one gives qdd = F_J."""
+    model, _ = model
+    mode, q, qd = state
+    g = model.guard(mode, q, qd, u=u, scalar="rational")
+    (c,) = g["admissible"]
+    if g["case"] == "impulsive":
+        assert model.reset(mode, c["mode"], q, qd, scalar="rational")["qd"] == c["qd_plus"]
+    else:
+        assert model.flow(c["mode"], q, qd, u=u, scalar="rational")["qdd"] == c["qdd"]
+
+
+@given(st.fractions(min_value=Fraction(1, 16), max_value=Fraction(15, 16), max_denominator=16),
+       st.fractions(min_value=Fraction(1, 16), max_value=Fraction(15, 16), max_denominator=16),
+       st.tuples(st.floats(-4, 4), st.floats(-4, 4)), st.tuples(st.floats(-3, 3), st.floats(-12, 0)))
+def test_simulate_never_lets_a_gap_below_the_tolerance_at_an_event(chapter, a, b, qd, u):
+    """From the interior, at every event (and every dense point) each gap is ≥ −2¹⁰ ε · scale, the zero
+    test of docs/conventions.md §7, and each event's qd⁺ is in D_to."""
+    y = -1 + 2 * a
+    q = [float((y - 3) / 2 + 3 * b), float(y)]
+    run = chapter.simulate([], q, list(qd), u=list(u), until=2, trajectory=True)
+    assume(run["status"] in ("reached_time", "zeno"))
+    for e in run["events"]:
+        scale = gap_scales(e["q"])
+        for k, g in gaps(e["q"]).items():
+            assert g >= -2**10 * EPS * scale[k], (e, k, g)
+        assert chapter.domain(e["to"], e["q"], e["qd_plus"])["in_domain"], e
+    tr = run["trajectory"]
+    for qq, gg in zip(tr["q"], tr["gaps"]):
+        scale = gap_scales(qq)
+        assert all(g >= -2**10 * EPS * scale[k] for k, g in zip(["1", "2", "3", "4"], gg)), (qq, gg)
