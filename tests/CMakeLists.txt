@@ -48,8 +48,12 @@ add_test(NAME walkthrough COMMAND chapter_walkthrough)
 set_tests_properties(walkthrough PROPERTIES PASS_REGULAR_EXPRESSION "Practice problem 2")
 add_test(NAME simulate_chapter COMMAND simulate_chapter ${CMAKE_CURRENT_BINARY_DIR}/simulate_chapter.svg)
 set_tests_properties(simulate_chapter PROPERTIES PASS_REGULAR_EXPRESSION "agrees with the closed forms")
+set(rbhd_package_python "")
+if(RBHD_PYTHON AND NOT IS_ABSOLUTE "${RBHD_PYTHON_INSTALL_DIR}")  # the installed module is imported too
+  set(rbhd_package_python -DPYTHON=${Python_EXECUTABLE} -DPYTHON_DIR=${RBHD_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME package_find_package
-  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR} ${rbhd_package_python}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
 set_tests_properties(package_find_package PROPERTIES TIMEOUT 600)
 

@@ -33,12 +33,17 @@ walk = [
     ([], [Fraction(-3, 2), 0], [-1, 0]),    # onto wall 4 (y = 2x + 3) from the right
     (["1"], [-1, 1], [-5, 0]),              # along wall 1 into the corner 14
 ]
+def vec(xs):
+    return "(" + ", ".join(str(x) for x in xs) + ")"
+
+
 for mode, q, qd in walk:
     g = m.guard(mode, q, qd, scalar="rational")
     (c,) = g["admissible"]  # frictionless: exactly one admissible mode
     r = m.reset(mode, c["mode"], q, qd, scalar="rational")
-    print(f"  guard at q = {[str(x) for x in q]}, qd = {[str(x) for x in qd]} in {mode}: {g['case']} into "
-          f"{c['mode']}, qd⁺ = {[str(x) for x in r['qd']]}, impulse {({k: str(v) for k, v in r['impulse'].items()})}")
+    impulse = ", ".join(f"{k} = {v}" for k, v in r["impulse"].items())
+    print(f"  mode {mode} at q = {vec(q)}, qd = {vec(qd)}: {g['case']} into {c['mode']}, "
+          f"qd⁺ = {vec(r['qd'])}, P̂: {impulse}")
 
 # 4. The execution from the centre with qd = (1, 0) under gravity u = (0, -10): the impacts on walls 3,
 #    2, 3, then rest in the corner 34 (tests/golden/chapter_simulate.txt). trajectory=True adds the

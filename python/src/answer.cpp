@@ -38,13 +38,13 @@ py::object Tape::value(std::size_t& at, bool rational) const {
         d[k] = value(at, rational);
       }
       ++at;
-      return std::move(d);
+      return py::object(std::move(d));
     }
     case Kind::begin_array: {
       py::list l;
       while (tokens_[at].kind != Kind::end) l.append(value(at, rational));
       ++at;
-      return std::move(l);
+      return py::object(std::move(l));
     }
     case Kind::string: return py::str(t.text);
     case Kind::boolean: return py::bool_(t.i != 0);

@@ -38,13 +38,14 @@ class Tape final : public AnswerWriter {
  private:
   enum class Kind : std::uint8_t { begin_object, begin_array, end, key, string, boolean, null, integer, unsigned_integer, real, digits };
   struct Token {
+    explicit Token(Kind k) : kind(k) {}
     Kind kind;
     std::int64_t i = 0;
     std::uint64_t u = 0;
     double x = 0;
     std::string text;
   };
-  Token& push(Kind k) { return tokens_.emplace_back(Token{k}); }
+  Token& push(Kind k) { return tokens_.emplace_back(k); }
   pybind11::object value(std::size_t& at, bool rational) const;
   std::vector<Token> tokens_;
 };

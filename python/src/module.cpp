@@ -8,6 +8,8 @@
 
 #include "rbhd/io/oracle.hpp"
 
+#include <pybind11/stl.h>
+
 #include <chrono>
 #include <map>
 #include <mutex>

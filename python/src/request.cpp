@@ -67,8 +67,8 @@ json to_json(py::handle v, std::string_view field) {
   const Classes& c = classes();
   if (py::isinstance(v, c.fraction) || py::isinstance(v, c.decimal)) return json(std::string(py::str(v)));
   if (py::hasattr(v, "tolist") && py::hasattr(v, "shape")) return to_json(v.attr("tolist")(), field);  // numpy
-  if (py::isinstance(v, c.integral)) return from_integer(py::int_(v));
-  if (py::isinstance(v, c.real)) return from_float(py::float_(v), field);
+  if (py::isinstance(v, c.integral)) return from_integer(py::int_(py::reinterpret_borrow<py::object>(v)));
+  if (py::isinstance(v, c.real)) return from_float(py::float_(py::reinterpret_borrow<py::object>(v)), field);
   throw Error("parse_error", std::string(field) + ": a " + type_name(v) +
                                  " is not a request value (numbers, str, Fraction, lists, dicts)");
 }

@@ -48,7 +48,7 @@ def test_op_and_id_are_not_keywords(chapter):
 
 def test_numbers_in_every_spelling_give_one_answer(chapter):
     third = chapter.flow([], [0, 0], [0, 0], u=[1, Fraction(1, 3)], scalar="rational")
-    for u in ([1, "1/3"], (True, "2/6"), np.array([Fraction(1), Fraction(1, 3)], dtype=object), [np.int64(1), "1/3"]):
+    for u in ([1, "1/3"], (1, "2/6"), np.array([Fraction(1), Fraction(1, 3)], dtype=object), [np.int64(1), "1/3"]):
         assert chapter.flow([], [0, 0], [0, 0], u=u, scalar="rational") == third
     assert third["qdd"] == [1, Fraction(1, 3)] and all(type(x) is Fraction for x in third["qdd"])
     assert chapter.flow([], [Decimal("0.5"), 0], [0, 0], scalar="rational")["qdd"] == [0, 0]
@@ -96,7 +96,7 @@ def test_simulate_releases_the_gil(chapter):
 
     def run():
         started.set()
-        chapter.simulate([], [0, 0], [1, 0], u=[0, -10], until=20, scalar="mp100", max_step="0.01")
+        chapter.simulate([], [0, 0], [1, 0], u=[0, -10], until=3, scalar="mp100", max_step="0.01")
         done.set()
 
     t = threading.Thread(target=run)

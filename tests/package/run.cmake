@@ -21,3 +21,14 @@ message(STATUS "${out}")
 if(r OR NOT out MATCHES "modes 9")
   message(FATAL_ERROR "the consumer failed: ${out}")
 endif()
+
+# The Python module, where `cmake --install` put it (python/CMakeLists.txt), imported from there.
+if(PYTHON)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON} -c
+                  "import rbhd; print(rbhd.__file__); print('modes', rbhd.Model('${SOURCE}/examples/models/chapter.json').modes()['count'])"
+                  RESULT_VARIABLE r OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "${out}")
+  if(r OR NOT out MATCHES "^${prefix}/.*modes 9")
+    message(FATAL_ERROR "the installed Python module failed: ${out}${err}")
+  endif()
+endif()
