@@ -7,7 +7,8 @@ reading the arguments, building the request, playing the answer back as Python v
     PYTHONPATH=build/python python3 bench/python_overhead.py [examples/models] [repeats]
 
 Requests: the guards of bench/throughput.cpp on chapter.json, in double and in rational; flow on
-two_link_arm.json. Each figure is the best of 5 runs of `repeats` calls (default 20000).
+two_link_arm.json. Each figure is the best of 30 runs of `repeats` calls of each request (default
+1000), the Python runs and the C++ runs interleaved, so a busy machine slows both alike.
 """
 import sys
 import time
@@ -16,7 +17,7 @@ from pathlib import Path
 import rbhd
 
 models = Path(sys.argv[1] if len(sys.argv) > 1 else "examples/models")
-repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 20000
+repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 1000
 
 GUARDS = [
     dict(mode=["1"], q=[-1, 1], qd=[-5, 0]),
@@ -29,23 +30,21 @@ FLOWS = [dict(mode=[], q=[0.5, 1], qd=[1, -1], u=[1, -2]), dict(mode=[], q=[-0.3
 
 
 def per_call(f, n):
-    best = float("inf")
-    for _ in range(5):
-        start = time.perf_counter()
-        for _ in range(n):
-            f()
-        best = min(best, (time.perf_counter() - start) / n)
-    return best
+    start = time.perf_counter()
+    for _ in range(n):
+        f()
+    return (time.perf_counter() - start) / n
 
 
 def case(model, op, requests, scalar):
     method = getattr(model, op)
-    calls = [(lambda r=r: method(r["mode"], r["q"], r["qd"], scalar=scalar, **{k: v for k, v in r.items() if k not in ("mode", "q", "qd")}))
-             for r in requests]
-    n = max(1, repeats // len(calls))
-    python = sum(per_call(c, n) for c in calls) / len(calls)
-    core = sum(min(model._time_core(op, n, scalar=scalar, **r) for _ in range(5)) for r in requests) / len(requests)
-    return python, core
+    python, core = [float("inf")] * len(requests), [float("inf")] * len(requests)
+    for _ in range(30):
+        for i, r in enumerate(requests):
+            rest = {k: v for k, v in r.items() if k not in ("mode", "q", "qd")}
+            python[i] = min(python[i], per_call(lambda: method(r["mode"], r["q"], r["qd"], scalar=scalar, **rest), repeats))
+            core[i] = min(core[i], model._time_core(op, repeats, scalar=scalar, **r))
+    return sum(python) / len(requests), sum(core) / len(requests)
 
 
 chapter = rbhd.Model(str(models / "chapter.json"))

@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 
 #include <cmath>
+#include <unordered_map>
 
 namespace rbhd::python {
 
@@ -21,6 +22,18 @@ py::object fraction(std::string_view text) {  // "p/q" or "p": Fraction(p, q) of
   return (*Fraction)(integer(text.substr(0, slash)), integer(text.substr(slash + 1)));
 }
 
+/// The str of a key, made once per distinct key and kept (the protocol's field names and the
+/// models' constraint names: few), so a dict insertion reuses its hash.
+py::handle key_str(const std::string& k) {
+  static auto* made = new std::unordered_map<std::string, PyObject*>;  // never freed, as the keys
+  const auto it = made->find(k);
+  if (it != made->end()) return it->second;
+  PyObject* s = PyUnicode_FromStringAndSize(k.data(), static_cast<Py_ssize_t>(k.size()));
+  if (s == nullptr) throw py::error_already_set();
+  PyUnicode_InternInPlace(&s);
+  return made->emplace(k, s).first->second;
+}
+
 }  // namespace
 
 py::object Tape::value(bool rational) const {
@@ -34,8 +47,8 @@ py::object Tape::value(std::size_t& at, bool rational) const {
     case Kind::begin_object: {
       py::dict d;
       while (tokens_[at].kind != Kind::end) {
-        py::str k(tokens_[at++].text);
-        d[k] = value(at, rational);
+        const py::handle k = key_str(tokens_[at++].text);
+        if (PyDict_SetItem(d.ptr(), k.ptr(), value(at, rational).ptr()) != 0) throw py::error_already_set();
       }
       ++at;
       return py::object(std::move(d));
