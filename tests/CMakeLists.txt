@@ -48,8 +48,12 @@ add_test(NAME walkthrough COMMAND chapter_walkthrough)
 set_tests_properties(walkthrough PROPERTIES PASS_REGULAR_EXPRESSION "Practice problem 2")
 add_test(NAME simulate_chapter COMMAND simulate_chapter ${CMAKE_CURRENT_BINARY_DIR}/simulate_chapter.svg)
 set_tests_properties(simulate_chapter PROPERTIES PASS_REGULAR_EXPRESSION "agrees with the closed forms")
+set(rbhd_package_python "")
+if(RBHD_PYTHON AND NOT IS_ABSOLUTE "${RBHD_PYTHON_INSTALL_DIR}")  # the installed module is imported too
+  set(rbhd_package_python -DPYTHON=${Python_EXECUTABLE} -DPYTHON_DIR=${RBHD_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME package_find_package
-  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR} ${rbhd_package_python}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
 set_tests_properties(package_find_package PROPERTIES TIMEOUT 600)
 
@@ -104,4 +108,16 @@ if(NOT RBHD_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_link_options(rbhd_fuzz_asan PRIVATE -fsanitize=address,undefined)
   gtest_discover_tests(rbhd_fuzz_asan DISCOVERY_TIMEOUT 60 TEST_PREFIX "asan."
     PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=2000 seed=20261213;ASAN_OPTIONS=detect_leaks=1")
+endif()
+
+# The Python module's tests (python/tests, pytest and Hypothesis) and its example script, with the
+# module and the command line from this build.
+if(RBHD_PYTHON)
+  set(rbhd_python_env "PYTHONPATH=$<TARGET_FILE_DIR:rbhd_python>" "RBHD=$<TARGET_FILE:rbhd_cli>"
+      "RBHD_MODELS=${PROJECT_SOURCE_DIR}/examples/models")
+  add_test(NAME python_tests COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  add_test(NAME python_example COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/chapter.py
+           ${CMAKE_CURRENT_BINARY_DIR}/python_chapter.png)
+  set_tests_properties(python_tests python_example PROPERTIES ENVIRONMENT "${rbhd_python_env}" TIMEOUT 120)
+  set_tests_properties(python_example PROPERTIES PASS_REGULAR_EXPRESSION "reached_time")
 endif()
