@@ -75,6 +75,10 @@ target_compile_options(rbhd_bench PRIVATE ${RBHD_WARNINGS})
 # ./build/rbhd_guard_mix > guards_mix.jsonl — a seeded realistic mix of guard requests for `rbhd query`
 add_executable(rbhd_guard_mix bench/guard_mix.cpp)
 target_compile_options(rbhd_guard_mix PRIVATE ${RBHD_WARNINGS})
+# ./build/rbhd_guard_scale [--scalar double|rational] — guard time against the number of touching rows
+add_executable(rbhd_guard_scale bench/guard_scale.cpp)
+target_link_libraries(rbhd_guard_scale PRIVATE rbhd)
+target_compile_options(rbhd_guard_scale PRIVATE ${RBHD_WARNINGS})
 # ./build/rbhd_simulate_bench examples/models — accuracy and time of executions against closed forms
 add_executable(rbhd_simulate_bench bench/simulate.cpp)
 target_link_libraries(rbhd_simulate_bench PRIVATE rbhd_io)

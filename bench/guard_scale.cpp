@@ -1,0 +1,213 @@
+// Guard time against the number of touching rows (README, "Guards that scale"; issue 15 §4).
+//
+//   ./build/rbhd_guard_scale [--scalar double|rational|both] [--budget SECONDS] [--enumeration]
+//                            [--achievable]
+//
+// Scenes (polyhedral models built here, every state at a contact, mode I = {}):
+//   fan k      a point (n = 2, M = 1) at the apex of k frictionless walls through the origin with
+//              normals (j − (k−1)/2, k), j = 0…k−1; "impact": qd = (0, −1) into them (qd⁺ = 0, all k
+//              walls in J); "rest": qd = 0 under the force (1/5, −1) (the point slides along the
+//              last wall).
+//   box c      a 3-D box, translation only (n = 3, M = 1), resting on c = 1…4 corners of a floor, each
+//              a normal row (0, 0, 1) and two tangential rows (1, 0, 0), (0, 1, 0) with μ = 1/2, under
+//              gravity (0, 0, −10); "rest": qd = 0; "impact": qd = (1/4, 0, −1) (it sticks: 1/4 < μ).
+//   stack b    b = 2…4 square boxes (side 1, mass 1, inertia 1/6; n = 3b) stacked on a floor in 2-D,
+//              rows at the configuration: two bottom corners per box, a normal and a tangential row
+//              each (μ = 1/2), under gravity; "rest": qd = 0; "impact": the stack falls at speed 1.
+// Each guard is timed once; fast ones are repeated to about 0.3 s and the mean is printed. Once a
+// scene's guard exceeds the budget (default 30 s) its larger sizes are skipped and printed as "—".
+// --enumeration times the reference enumeration (guard_by_enumeration) instead of the guard.
+// --achievable also times modes (𝒥) and achievable (Γ̃) on the small fans and boxes.
+#include "rbhd/rbhd.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace rbhd;
+using Q = rational;
+
+struct Scene {
+  std::string name;
+  int size;
+  PolyhedralModel<Q> model;
+  State<Q> x;
+};
+
+Scene fan(int k, bool impact) {
+  ConstraintSet K;
+  Mat<Q> C(k, 2);
+  for (int j = 0; j < k; ++j) {
+    K.add_normal("w" + std::to_string(j));
+    C(j, 0) = Q(2 * j - (k - 1), 2);
+    C(j, 1) = Q(k);
+  }
+  const Vec<Q> force = impact ? Vec<Q>(Vec<Q>::Zero(2)) : Vec<Q>((Vec<Q>(2) << Q(1, 5), Q(-1)).finished());
+  PolyhedralModel<Q> m(K, Mat<Q>::Identity(2, 2), C, Vec<Q>::Zero(k), {}, force);
+  const Vec<Q> qd = impact ? Vec<Q>((Vec<Q>(2) << Q(0), Q(-1)).finished()) : Vec<Q>(Vec<Q>::Zero(2));
+  return {impact ? "fan impact" : "fan rest", k, m, State<Q>{Vec<Q>::Zero(2), qd}};
+}
+
+Scene box(int corners, bool impact) {
+  ConstraintSet K;
+  const int rows = 3 * corners;
+  Mat<Q> C = Mat<Q>::Zero(rows, 3);
+  Vec<Q> mu = Vec<Q>::Zero(rows);
+  for (int c = 0; c < corners; ++c) {
+    const std::string n = "c" + std::to_string(c + 1);
+    K.add_normal(n);
+    K.add_tangential(n + "x", n);
+    K.add_tangential(n + "y", n);
+    C(3 * c, 2) = Q(1);
+    C(3 * c + 1, 0) = Q(1);
+    C(3 * c + 2, 1) = Q(1);
+    mu[3 * c + 1] = mu[3 * c + 2] = Q(1, 2);
+  }
+  const Vec<Q> gravity = (Vec<Q>(3) << Q(0), Q(0), Q(-10)).finished();
+  PolyhedralModel<Q> m(K, Mat<Q>::Identity(3, 3), C, Vec<Q>::Zero(rows), mu, gravity);
+  const Vec<Q> qd = impact ? Vec<Q>((Vec<Q>(3) << Q(1, 4), Q(0), Q(-1)).finished()) : Vec<Q>(Vec<Q>::Zero(3));
+  return {impact ? "box impact" : "box rest", corners, m, State<Q>{Vec<Q>::Zero(3), qd}};
+}
+
+/// Box b has coordinates (x_b, y_b, θ_b); a bottom corner at (±1/2, −1/2) from its centre touches the
+/// top of box b − 1 (or the floor for b = 0) at (±1/2, +1/2) from that one's centre. At θ = 0 the
+/// normal row is v_y + r_x ω of the upper point less the lower's, the tangential v_x − r_y ω.
+Scene stack(int boxes, bool impact) {
+  ConstraintSet K;
+  const int n = 3 * boxes, rows = 4 * boxes;
+  Mat<Q> C = Mat<Q>::Zero(rows, n), M = Mat<Q>::Zero(n, n);
+  Vec<Q> mu = Vec<Q>::Zero(rows), gravity = Vec<Q>::Zero(n);
+  int r = 0;
+  for (int b = 0; b < boxes; ++b) {
+    M(3 * b, 3 * b) = M(3 * b + 1, 3 * b + 1) = Q(1);
+    M(3 * b + 2, 3 * b + 2) = Q(1, 6);
+    gravity[3 * b + 1] = Q(-10);
+    for (int side : {-1, 1}) {
+      const std::string name = "b" + std::to_string(b + 1) + (side < 0 ? "L" : "R");
+      K.add_normal(name);
+      K.add_tangential(name + "t", name);
+      const Q rx(side, 2);
+      C(r, 3 * b + 1) = Q(1);
+      C(r, 3 * b + 2) = rx;
+      C(r + 1, 3 * b) = Q(1);
+      C(r + 1, 3 * b + 2) = Q(1, 2);  // −r_y with r_y = −1/2
+      if (b > 0) {
+        C(r, 3 * (b - 1) + 1) = Q(-1);
+        C(r, 3 * (b - 1) + 2) = -rx;
+        C(r + 1, 3 * (b - 1)) = Q(-1);
+        C(r + 1, 3 * (b - 1) + 2) = Q(1, 2);  // +r_y' with r_y' = +1/2
+      }
+      mu[r + 1] = Q(1, 2);
+      r += 2;
+    }
+  }
+  PolyhedralModel<Q> m(K, M, C, Vec<Q>::Zero(rows), mu, gravity);
+  Vec<Q> qd = Vec<Q>::Zero(n);
+  if (impact)
+    for (int b = 0; b < boxes; ++b) qd[3 * b + 1] = Q(-1);
+  return {impact ? "stack impact" : "stack rest", boxes, m, State<Q>{Vec<Q>::Zero(n), qd}};
+}
+
+/// Mean seconds per call of f: one call, then repeats up to about 0.3 s.
+double seconds(const std::function<void()>& f) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  f();
+  const double first = std::chrono::duration<double>(clock::now() - t0).count();
+  if (first > 0.1) return first;
+  const int reps = std::min(1000, static_cast<int>(0.3 / std::max(first, 1e-6)));
+  const auto t1 = clock::now();
+  for (int i = 0; i < reps; ++i) f();
+  return std::chrono::duration<double>(clock::now() - t1).count() / std::max(reps, 1);
+}
+
+std::string ms(double s) {
+  char buf[32];
+  if (s < 1) std::snprintf(buf, sizeof buf, "%.3g ms", 1000 * s);
+  else std::snprintf(buf, sizeof buf, "%.3g s", s);
+  return buf;
+}
+
+struct Options {
+  bool rational = true, floating = true, enumeration = false, achievable = false;
+  double budget = 30;
+};
+
+template <class S> std::string time_guard(const Scene& sc, const Options& o, std::size_t& admissible) {
+  const auto m = sc.model.template cast<S>();
+  const Snapshot<S> x = snapshot(m, State<S>{vec_cast<S>(sc.x.q), vec_cast<S>(sc.x.qd)});
+  const double t = seconds([&] {
+    const auto g = guard(x, Mode());
+    admissible = g.admissible.size();
+  });
+  return ms(t) + (t > o.budget ? "!" : "");
+}
+
+void guards(const Options& o) {
+  std::printf("%-13s %4s %5s %8s %12s %12s\n", "scene", "size", "rows", "answers", "double", "rational");
+  const std::vector<std::pair<std::function<Scene(int, bool)>, std::vector<int>>> families{
+      {fan, {4, 8, 12, 14, 16, 20, 30, 64}}, {box, {1, 2, 3, 4}}, {stack, {2, 3, 4}}};
+  for (const auto& [make, sizes] : families)
+    for (bool impact : {true, false}) {
+      bool skip_d = false, skip_q = false;
+      for (int size : sizes) {
+        const Scene sc = make(size, impact);
+        std::size_t answers = 0;
+        std::string td = "—", tq = "—";
+        if (o.floating && !skip_d) skip_d = (td = time_guard<double>(sc, o, answers)).back() == '!';
+        if (o.rational && !skip_q) skip_q = (tq = time_guard<Q>(sc, o, answers)).back() == '!';
+        std::printf("%-13s %4d %5zu %8zu %12s %12s\n", sc.name.c_str(), size, sc.model.constraints().size(), answers,
+                    td.c_str(), tq.c_str());
+        std::fflush(stdout);
+      }
+    }
+}
+
+/// 𝒥 and Γ̃ (the same subset enumeration appears there).
+void achievables(const Options& o) {
+  std::printf("\n%-13s %4s %7s %12s %11s %12s\n", "scene", "size", "modes", "modes time", "Γ̃ entries", "Γ̃ time");
+  const auto one = [&](const Scene& sc) {
+    std::size_t n_modes = 0, n_gamma = 0;
+    const double tm = seconds([&] { n_modes = modes(sc.model).modes.size(); });
+    const Input<Q> in{Q(0), Vec<Q>()};
+    const double ta = seconds([&] { n_gamma = achievable(sc.model, in).transitions.size(); });
+    std::printf("%-13s %4d %7zu %12s %11zu %12s\n", sc.name.c_str(), sc.size, n_modes, ms(tm).c_str(), n_gamma, ms(ta).c_str());
+    std::fflush(stdout);
+    return ta > o.budget;
+  };
+  for (int k : {2, 4, 6, 8})
+    if (one(fan(k, false))) break;
+  for (int c : {1, 2})
+    if (one(box(c, false))) break;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--scalar" && i + 1 < argc) {
+      const std::string s = argv[++i];
+      o.rational = s != "double";
+      o.floating = s != "rational";
+    } else if (a == "--budget" && i + 1 < argc) {
+      o.budget = std::stod(argv[++i]);
+    } else if (a == "--enumeration") {
+      o.enumeration = true;
+    } else if (a == "--achievable") {
+      o.achievable = true;
+    } else {
+      std::fprintf(stderr, "usage: %s [--scalar double|rational|both] [--budget SECONDS] [--enumeration] [--achievable]\n", argv[0]);
+      return 2;
+    }
+  }
+  guards(o);
+  if (o.achievable) achievables(o);
+  return 0;
+}
