@@ -142,7 +142,7 @@ template <class S> std::string time_guard(const Scene& sc, const Options& o, std
   const auto m = sc.model.template cast<S>();
   const Snapshot<S> x = snapshot(m, State<S>{vec_cast<S>(sc.x.q), vec_cast<S>(sc.x.qd)});
   const double t = seconds([&] {
-    const auto g = guard(x, Mode());
+    const auto g = o.enumeration ? guard_by_enumeration(x, Mode()) : guard(x, Mode());
     admissible = g.admissible.size();
   });
   return ms(t) + (t > o.budget ? "!" : "");

@@ -31,6 +31,9 @@
   template Mode scope_fa<S>(const Snapshot<S>&);                                                    \
   template GuardResult<S> guard<S>(const Snapshot<S>&, Mode, int);                                  \
   template bool outlet<S>(const Snapshot<S>&, Mode, int);                                           \
+  template GuardResult<S> guard_by_enumeration<S>(const Snapshot<S>&, Mode, int);                   \
+  template std::optional<Projection<S>> project_onto_polyhedron<S>(const Mat<S>&, const Vec<S>&,    \
+                                                                   const Mat<S>&, const Vec<S>&);   \
   template FlowJet<S> flow_jet<S>(const Snapshot<S>&, const ContactSystem<S>&, int);                \
   template Mat<S> detail::force_directions<S>(const Snapshot<S>&, const ContactSystem<S>&, const Mat<S>&); \
   template void detail::solve_forces<S>(ContactSystem<S>&, const Mat<S>&, const Vec<S>&, const Vec<S>&); \

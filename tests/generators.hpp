@@ -35,6 +35,13 @@ rc::Gen<RandomSystem> random_system(int max_extra = 2, bool redundant = false, i
 /// I a random α-closed set of touching rows, qd random in ker A_I (zero with probability 1/4).
 rc::Gen<RandomSystem> random_friction_system(int max_extra = 2);
 
+/// A point mass in 3-D (random SPD M) in a random tetrahedron, with probability 1/2 a second copy of
+/// its first wall (dependent rows at one contact, as a box's corners on a floor); each wall with
+/// probability 3/4 frictional with two tangential rows ⊥ its normal, μ ∈ {0, 1/3, 1/2, 1, 2};
+/// Coulomb sliding, or none with probability 1/4. The state touches at most two walls (and the copy),
+/// I is a random α-closed set of touching rows, qd random in ker A_I (zero with probability 1/4).
+rc::Gen<RandomSystem> random_spatial_friction_system();
+
 /// Velocity choices: `Kind::impact` makes some touching normal outside I approach (A_k qd < 0),
 /// `Kind::resting` makes none approach, `Kind::any` leaves qd random in ker A_I.
 enum class Velocity { any, impact, resting };

@@ -6,7 +6,10 @@
 // inequalities:
 //   impulsive:      U_J(P̂_J) ≥ 0,  A_k qd⁺ > 0 (normal k ∈ I_IV∖J),  s_i A_i qd⁺ > 0;
 //   non-impulsive:  U_J(λ_J) ⪰ 0,  A_k q̈ + Ȧ_k qd ≻ 0 (normal k ∈ I_FA∖J),  s_i (A_i q̈ + Ȧ_i qd) ≻ 0.
-// With a unique solution this is the formula test; otherwise one exact LP (rbhd/solve/lp.hpp).
+// With a unique solution this is the formula test; otherwise one exact LP (rbhd/solve/lp.hpp). The
+// candidates are not all tried: a frictionless scope is one exact projection, and otherwise a tree
+// over the complementarity decisions is cut where the decisions so far have no solution
+// (proofs/guard_search.md); every candidate reported is decided by that same LP.
 // ⪰ / ≻ are trending orders (docs/conventions.md §5). For models constant along the flow (polyhedral, constant
 // input) order 0 is exact. For others, a test that order 0 leaves open — a quantity zero now — is
 // read from the Taylor jet of the candidate's flow (rbhd/hybrid/trend.hpp), up to a stated order.
@@ -53,6 +56,11 @@ template <class S> struct GuardResult {
 /// The guard at a state of D_I, with trends read up to `max_trend_order` (0: order 0 only, exactly the
 /// order-0 LP). Errors: not_a_mode, state_not_in_domain.
 template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order = default_trend_order);
+
+/// The same answer by trying every candidate (J, s) of the scope with one exact LP each: the
+/// reference the guard is tested against (tests/properties_guard.cpp); its cost doubles with every
+/// touching row. guard() finds the same set by a projection or a pruned search (proofs/guard_search.md).
+template <class S> GuardResult<S> guard_by_enumeration(const Snapshot<S>& x, Mode I, int max_trend_order = default_trend_order);
 
 /// The outlet (8): some normal trending negative (an impact, or a touching normal at zero velocity
 /// accelerating inward under the flow of I), or U_i(λ_i) ≺ 0 for some i ∈ I — read for a set of

@@ -38,73 +38,93 @@ template <class S> bool zero_at_order_0(const Snapshot<S>& x, const std::optiona
 }
 }  // namespace detail
 
-template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order) {
-  detail::require_in_domain(x, I);
-  const ConstraintSet& K = x.constraints();
+namespace detail {
+template <class S> GuardResult<S> guard_start(const Snapshot<S>& x, Mode I) {
+  require_in_domain(x, I);
   GuardResult<S> g;
   g.decided = true;
   g.mode = I;
   g.touching = touching(x);
   g.kind = impact(x) ? Case::impulsive : Case::non_impulsive;
   g.scope = g.kind == Case::impulsive ? scope_iv(x) : scope_fa(x);
-  const Vec<S> d = g.kind == Case::impulsive ? Vec<S>(Vec<S>::Zero(x.A.rows())) : x.Adot_qd;
+  return g;
+}
+
+template <class S> Vec<S> separation_offset(const Snapshot<S>& x, Case kind) {
+  return kind == Case::impulsive ? Vec<S>(Vec<S>::Zero(x.A.rows())) : x.Adot_qd;
+}
+
+template <class S>
+std::optional<Candidate<S>> decide_candidate(const Snapshot<S>& x, GuardResult<S>& g, Mode J, const Slip& slip, int max_trend_order) {
+  const Vec<S> d = separation_offset(x, g.kind);
+  const ContactSystem<S> sys = contact_system(x, J, slip, g.kind);
+  if (!sys.force.consistent) return std::nullopt;  // no solution of its equations: not admissible
+  LinearSystem<S> lp(sys.force.nullspace.cols());
+  const Affine<S> F = sys.force_map(), Mo = sys.motion_map();
+  add_admissibility_rows(lp, x, sys.rows, F, sys.force_scale);
+  add_separation_rows(lp, x, g.scope, J, slip, Mo, d, sys.motion_scale);
+  const auto w = lp.solve();
+  const Vec<S> y = w ? w->x : Vec<S>(Vec<S>::Zero(F.L.cols()));
+  // Order 0 decides unless a deciding quantity is zero now (impacts have no trends: eq. 5's
+  // impulsive inequalities are plain). Then the trends decide, where the jet is defined.
+  bool admit = w.has_value(), tie = false;
+  if (g.kind == Case::non_impulsive && !x.constant_along_flow) {
+    if (w) {
+      tie = zero_at_order_0(x, lp.smallest_inequality(y), sys);
+    } else {
+      LinearSystem<S> relaxed(sys.force.nullspace.cols());
+      add_admissibility_rows(relaxed, x, sys.rows, F, sys.force_scale);
+      add_separation_rows(relaxed, x, g.scope, J, slip, Mo, d, sys.motion_scale, false);
+      tie = relaxed.solve().has_value();
+    }
+  }
+  if (tie && max_trend_order > 0 && x.along && sys.force.unique()) {
+    std::vector<std::pair<Eigen::Index, S>> separating;
+    for_each_separating_row(x, g.scope, J, slip, [&](Eigen::Index k, const S& sigma) { separating.emplace_back(k, sigma); });
+    const TrendDecision t = decide_by_trends(x, sys, separating, {}, max_trend_order);
+    admit = t.holds;
+    g.trend_order = std::max(g.trend_order, t.order);
+    if (!t.decided) g.decided = false;
+  } else if (tie) {
+    g.decided = false;  // order 0 only, a set of forces, or no jet: the trends are not read
+  }
+  if (!admit) return std::nullopt;
+  Candidate<S> c;
+  c.mode = J;
+  c.slip = sys.slip;
+  c.force = F.L * y + F.c;
+  c.motion = Mo.L * y + Mo.c;
+  c.motion_unique = sys.motion_unique;
+  c.force_unique = sys.force.unique();
+  c.margin = lp.smallest_inequality(y);
+  // Invariant: a candidate admitted at order 0 meets its inequalities (exactly in rational).
+  RBHD_ASSERT(!w || !c.margin || !(*c.margin < -Tolerance<S>::absolute(S(S(1) + sys.force_scale + sys.motion_scale))));
+  return c;
+}
+
+template <class S> void guard_finish(const Snapshot<S>& x, GuardResult<S>& g, int max_trend_order) {
+  for (const auto& c : g.admissible) {
+    if (c.mode == g.mode) g.stays = true;
+    else if (std::find(g.next.begin(), g.next.end(), c.mode) == g.next.end()) g.next.push_back(c.mode);
+  }
+  const Outlet o = outlet_at(x, g.mode, max_trend_order);  // the state was checked by guard_start
+  g.outlet = o.outlet;
+  g.trend_order = std::max(g.trend_order, o.order);
+  if (!o.decided) g.decided = false;
+}
+}  // namespace detail
+
+template <class S> GuardResult<S> guard_by_enumeration(const Snapshot<S>& x, Mode I, int max_trend_order) {
+  GuardResult<S> g = detail::guard_start(x, I);
+  const ConstraintSet& K = x.constraints();
   for_each_subset(g.scope, [&](Mode J) {
     if (!K.alpha_closed(J)) return;
     const Mode choose = sliding_rows(K, J, x.sliding) & g.scope;
     detail::for_each_slip(choose, detail::slip_outside(x, J, g.scope), [&](const Slip& slip) {
-      const ContactSystem<S> sys = contact_system(x, J, slip, g.kind);
-      if (!sys.force.consistent) return;  // no solution of its equations: not admissible
-      LinearSystem<S> lp(sys.force.nullspace.cols());
-      const Affine<S> F = sys.force_map(), Mo = sys.motion_map();
-      add_admissibility_rows(lp, x, sys.rows, F, sys.force_scale);
-      add_separation_rows(lp, x, g.scope, J, slip, Mo, d, sys.motion_scale);
-      const auto w = lp.solve();
-      const Vec<S> y = w ? w->x : Vec<S>(Vec<S>::Zero(F.L.cols()));
-      // Order 0 decides unless a deciding quantity is zero now (impacts have no trends: eq. 5's
-      // impulsive inequalities are plain). Then the trends decide, where the jet is defined.
-      bool admit = w.has_value(), tie = false;
-      if (g.kind == Case::non_impulsive && !x.constant_along_flow) {
-        if (w) {
-          tie = detail::zero_at_order_0(x, lp.smallest_inequality(y), sys);
-        } else {
-          LinearSystem<S> relaxed(sys.force.nullspace.cols());
-          add_admissibility_rows(relaxed, x, sys.rows, F, sys.force_scale);
-          add_separation_rows(relaxed, x, g.scope, J, slip, Mo, d, sys.motion_scale, false);
-          tie = relaxed.solve().has_value();
-        }
-      }
-      if (tie && max_trend_order > 0 && x.along && sys.force.unique()) {
-        std::vector<std::pair<Eigen::Index, S>> separating;
-        for_each_separating_row(x, g.scope, J, slip, [&](Eigen::Index k, const S& sigma) { separating.emplace_back(k, sigma); });
-        const TrendDecision t = decide_by_trends(x, sys, separating, {}, max_trend_order);
-        admit = t.holds;
-        g.trend_order = std::max(g.trend_order, t.order);
-        if (!t.decided) g.decided = false;
-      } else if (tie) {
-        g.decided = false;  // order 0 only, a set of forces, or no jet: the trends are not read
-      }
-      if (!admit) return;
-      Candidate<S> c;
-      c.mode = J;
-      c.slip = sys.slip;
-      c.force = F.L * y + F.c;
-      c.motion = Mo.L * y + Mo.c;
-      c.motion_unique = sys.motion_unique;
-      c.force_unique = sys.force.unique();
-      c.margin = lp.smallest_inequality(y);
-      // Invariant: a candidate admitted at order 0 meets its inequalities (exactly in rational).
-      RBHD_ASSERT(!w || !c.margin || !(*c.margin < -Tolerance<S>::absolute(S(S(1) + sys.force_scale + sys.motion_scale))));
-      g.admissible.push_back(std::move(c));
+      if (auto c = detail::decide_candidate(x, g, J, slip, max_trend_order)) g.admissible.push_back(std::move(*c));
     });
   });
-  for (const auto& c : g.admissible) {
-    if (c.mode == I) g.stays = true;
-    else if (std::find(g.next.begin(), g.next.end(), c.mode) == g.next.end()) g.next.push_back(c.mode);
-  }
-  const detail::Outlet o = detail::outlet_at(x, I, max_trend_order);  // the state was checked above
-  g.outlet = o.outlet;
-  g.trend_order = std::max(g.trend_order, o.order);
-  if (!o.decided) g.decided = false;
+  detail::guard_finish(x, g, max_trend_order);
   return g;
 }
 

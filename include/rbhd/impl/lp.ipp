@@ -30,28 +30,30 @@ template <class S> class Tableau {
     }
   }
 
-  /// Runs the simplex method with Bland's rule over columns j < allowed. Returns false if unbounded.
+  /// Runs the simplex method with Bland's rule over columns j < allowed. Both LPs solved here are
+  /// bounded (phase 1 by 0, phase 2 by t ≤ 1), so a column with a negative reduced cost and no
+  /// positive entry can only be rounding noise (floating scalars): it is passed over, and the
+  /// next column by Bland's rule enters. Returns false if no column can enter while one has a
+  /// negative reduced cost beyond the tolerance in an exact scalar (unbounded; never here).
   bool optimise(Eigen::Index allowed) {
     const Eigen::Index m = rows(), nc = cols();
     for (;;) {
-      Eigen::Index enter = -1;
-      for (Eigen::Index j = 0; j < allowed; ++j)
-        if (T_(m, j) < -Tolerance<S>::absolute(scale_)) {
-          enter = j;
-          break;
+      Eigen::Index enter = -1, leave = -1;
+      for (Eigen::Index j = 0; j < allowed && leave < 0; ++j) {
+        if (!(T_(m, j) < -Tolerance<S>::absolute(scale_))) continue;
+        S best(0);
+        for (Eigen::Index i = 0; i < m; ++i) {
+          if (!(T_(i, j) > Tolerance<S>::absolute(scale_))) continue;
+          const S ratio = T_(i, nc) / T_(i, j);
+          if (leave < 0 || ratio < best || (ratio == best && basis_[i] < basis_[leave])) {
+            leave = i;
+            best = ratio;
+          }
         }
-      if (enter < 0) return true;
-      Eigen::Index leave = -1;
-      S best(0);
-      for (Eigen::Index i = 0; i < m; ++i) {
-        if (!(T_(i, enter) > Tolerance<S>::absolute(scale_))) continue;
-        const S ratio = T_(i, nc) / T_(i, enter);
-        if (leave < 0 || ratio < best || (ratio == best && basis_[i] < basis_[leave])) {
-          leave = i;
-          best = ratio;
-        }
+        if (leave >= 0) enter = j;
+        else if constexpr (ScalarTraits<S>::is_exact) return false;
       }
-      if (leave < 0) return false;
+      if (enter < 0) return true;
       pivot(leave, enter);
     }
   }

@@ -1,0 +1,83 @@
+// The guard's projection and pruned search answer exactly as the enumeration of every candidate
+// (proofs/guard_search.md, proofs/frictionless_unique.md): on random frictionless systems (n ≤ 4)
+// and random frictional point masses in 2-D and 3-D, at impacts, at rest and at any velocity, in
+// rational — the same case, scope, admissible candidates in the same order with the same slips,
+// witnesses (forces, motions), uniqueness flags and margins, the same next modes, outlet and trends.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include "generators.hpp"
+
+namespace rbhd::testing {
+namespace {
+
+using Q = rational;
+
+void same_guard(const RandomSystem& s) {
+  const Snapshot<Q> x = snapshot(s.m(), s.x, Input<Q>{Q(0), s.u});
+  const GuardResult<Q> g = guard(x, s.I), e = guard_by_enumeration(x, s.I);
+  RC_ASSERT(g.kind == e.kind);
+  RC_ASSERT(g.touching == e.touching);
+  RC_ASSERT(g.scope == e.scope);
+  RC_ASSERT(g.admissible.size() == e.admissible.size());
+  for (std::size_t i = 0; i < g.admissible.size(); ++i) {
+    const Candidate<Q>&a = g.admissible[i], &b = e.admissible[i];
+    RC_ASSERT(a.mode == b.mode);
+    RC_ASSERT(a.slip == b.slip);
+    RC_ASSERT(a.force == b.force);
+    RC_ASSERT(a.motion == b.motion);
+    RC_ASSERT(a.motion_unique == b.motion_unique);
+    RC_ASSERT(a.force_unique == b.force_unique);
+    RC_ASSERT(a.margin == b.margin);
+  }
+  RC_ASSERT(g.stays == e.stays);
+  RC_ASSERT(g.next == e.next);
+  RC_ASSERT(g.outlet == e.outlet);
+  RC_ASSERT(g.trend_order == e.trend_order);
+  RC_ASSERT(g.decided == e.decided);
+  RC_CLASSIFY(g.kind == Case::impulsive, "impact");
+  RC_CLASSIFY(g.admissible.size() != 1, "empty or several");
+  RC_CLASSIFY(g.scope.size() >= 4, "scope of 4+ rows");
+}
+
+/// The 2-D frictional system with sliding friction `none` instead, half of the time.
+RandomSystem maybe_without_sliding(RandomSystem s) {
+  if (*rc::gen::inRange(0, 2) == 0) return s;
+  const auto& m = s.m();
+  Vec<Q> mu(static_cast<Eigen::Index>(m.constraints().size()));
+  for (std::size_t i = 0; i < m.constraints().size(); ++i) mu[static_cast<Eigen::Index>(i)] = m.friction(i);
+  s.model.emplace(m.constraints(), m.mass(s.x.q), m.gap_matrix(), m.gap_offsets(), mu, m.constant_force(),
+                  SlidingFriction::none, m.input_matrix());
+  return s;
+}
+
+RC_GTEST_PROP(GuardSearch, FrictionlessSameAsEnumeration, ()) {
+  const auto v = *rc::gen::element(Velocity::any, Velocity::impact, Velocity::resting);
+  const auto s = *with_velocity(random_system(3, false, 4), v);
+  RC_PRE(s.has_value());
+  same_guard(*s);
+}
+
+RC_GTEST_PROP(GuardSearch, FrictionlessRedundantSameAsEnumeration, ()) {
+  const auto v = *rc::gen::element(Velocity::any, Velocity::impact, Velocity::resting);
+  const auto s = *with_velocity(random_system(0, true, 4), v);
+  RC_PRE(s.has_value());
+  same_guard(*s);
+}
+
+RC_GTEST_PROP(GuardSearch, PlanarFrictionSameAsEnumeration, ()) {
+  const auto v = *rc::gen::element(Velocity::any, Velocity::impact, Velocity::resting);
+  const auto s = *with_velocity(random_friction_system(3), v);
+  RC_PRE(s.has_value());
+  same_guard(maybe_without_sliding(*s));
+}
+
+RC_GTEST_PROP(GuardSearch, SpatialFrictionSameAsEnumeration, ()) {
+  const auto v = *rc::gen::element(Velocity::any, Velocity::impact, Velocity::resting);
+  const auto s = *with_velocity(random_spatial_friction_system(), v);
+  RC_PRE(s.has_value());
+  same_guard(*s);
+}
+
+}  // namespace
+}  // namespace rbhd::testing
