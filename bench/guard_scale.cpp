@@ -161,7 +161,8 @@ void guards(const Options& o) {
         std::string td = "—", tq = "—";
         if (o.floating && !skip_d) skip_d = (td = time_guard<double>(sc, o, answers)).back() == '!';
         if (o.rational && !skip_q) skip_q = (tq = time_guard<Q>(sc, o, answers)).back() == '!';
-        std::printf("%-13s %4d %5zu %8zu %12s %12s\n", sc.name.c_str(), size, sc.model.constraints().size(), answers,
+        const std::string count = td == "—" && tq == "—" ? "—" : std::to_string(answers);
+        std::printf("%-13s %4d %5zu %8s %12s %12s\n", sc.name.c_str(), size, sc.model.constraints().size(), count.c_str(),
                     td.c_str(), tq.c_str());
         std::fflush(stdout);
       }

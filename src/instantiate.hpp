@@ -32,6 +32,7 @@
   template GuardResult<S> guard<S>(const Snapshot<S>&, Mode, int);                                  \
   template bool outlet<S>(const Snapshot<S>&, Mode, int);                                           \
   template GuardResult<S> guard_by_enumeration<S>(const Snapshot<S>&, Mode, int);                   \
+  template GuardResult<S> guard_by_search<S>(const Snapshot<S>&, Mode, int);                        \
   template std::optional<Projection<S>> project_onto_polyhedron<S>(const Mat<S>&, const Vec<S>&,    \
                                                                    const Mat<S>&, const Vec<S>&);   \
   template FlowJet<S> flow_jet<S>(const Snapshot<S>&, const ContactSystem<S>&, int);                \

@@ -13,9 +13,18 @@ namespace {
 
 using Q = rational;
 
+void same_answer(const GuardResult<Q>& g, const GuardResult<Q>& e);
+
 void same_guard(const RandomSystem& s) {
   const Snapshot<Q> x = snapshot(s.m(), s.x, Input<Q>{Q(0), s.u});
-  const GuardResult<Q> g = guard(x, s.I), e = guard_by_enumeration(x, s.I);
+  const GuardResult<Q> e = guard_by_enumeration(x, s.I);
+  for (const GuardResult<Q>& g : {guard_by_search(x, s.I), guard(x, s.I)}) same_answer(g, e);
+  RC_CLASSIFY(e.kind == Case::impulsive, "impact");
+  RC_CLASSIFY(e.admissible.size() != 1, "empty or several");
+  RC_CLASSIFY(e.scope.size() >= 4, "scope of 4+ rows");
+}
+
+void same_answer(const GuardResult<Q>& g, const GuardResult<Q>& e) {
   RC_ASSERT(g.kind == e.kind);
   RC_ASSERT(g.touching == e.touching);
   RC_ASSERT(g.scope == e.scope);
@@ -35,15 +44,12 @@ void same_guard(const RandomSystem& s) {
   RC_ASSERT(g.outlet == e.outlet);
   RC_ASSERT(g.trend_order == e.trend_order);
   RC_ASSERT(g.decided == e.decided);
-  RC_CLASSIFY(g.kind == Case::impulsive, "impact");
-  RC_CLASSIFY(g.admissible.size() != 1, "empty or several");
-  RC_CLASSIFY(g.scope.size() >= 4, "scope of 4+ rows");
 }
 
 /// The 2-D frictional system with sliding friction `none` instead, half of the time.
 RandomSystem maybe_without_sliding(RandomSystem s) {
   if (*rc::gen::inRange(0, 2) == 0) return s;
-  const auto& m = s.m();
+  const PolyhedralModel<Q> m = s.m();  // a copy: emplace destroys the old model first
   Vec<Q> mu(static_cast<Eigen::Index>(m.constraints().size()));
   for (std::size_t i = 0; i < m.constraints().size(); ++i) mu[static_cast<Eigen::Index>(i)] = m.friction(i);
   s.model.emplace(m.constraints(), m.mass(s.x.q), m.gap_matrix(), m.gap_offsets(), mu, m.constant_force(),

@@ -57,9 +57,13 @@ template <class S> struct GuardResult {
 /// order-0 LP). Errors: not_a_mode, state_not_in_domain.
 template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order = default_trend_order);
 
+/// The same answer by the projection (frictionless scopes) or the pruned search, whatever the scope's
+/// size; guard() uses it for scopes of more than two rows and guard_by_enumeration otherwise.
+template <class S> GuardResult<S> guard_by_search(const Snapshot<S>& x, Mode I, int max_trend_order = default_trend_order);
+
 /// The same answer by trying every candidate (J, s) of the scope with one exact LP each: the
 /// reference the guard is tested against (tests/properties_guard.cpp); its cost doubles with every
-/// touching row. guard() finds the same set by a projection or a pruned search (proofs/guard_search.md).
+/// touching row. guard_by_search finds the same set by a projection or a pruned search (proofs/guard_search.md).
 template <class S> GuardResult<S> guard_by_enumeration(const Snapshot<S>& x, Mode I, int max_trend_order = default_trend_order);
 
 /// The outlet (8): some normal trending negative (an impact, or a touching normal at zero velocity

@@ -256,11 +256,17 @@ template <class S> bool admissible_by_projection(const Snapshot<S>& x, GuardResu
 }
 }  // namespace detail
 
-template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order) {
+template <class S> GuardResult<S> guard_by_search(const Snapshot<S>& x, Mode I, int max_trend_order) {
   GuardResult<S> g = detail::guard_start(x, I);
   if (!detail::admissible_by_projection(x, g, max_trend_order)) detail::admissible_by_search(x, g, max_trend_order);
   detail::guard_finish(x, g, max_trend_order);
   return g;
+}
+
+template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order) {
+  // A scope of at most two rows has at most four candidates: trying them is cheaper than searching.
+  const Mode scope = impact(x) ? scope_iv(x) : scope_fa(x);
+  return scope.size() <= 2 ? guard_by_enumeration(x, I, max_trend_order) : guard_by_search(x, I, max_trend_order);
 }
 
 }  // namespace rbhd
