@@ -7,43 +7,20 @@
 #include <rapidcheck/gtest.h>
 
 #include "generators.hpp"
+#include "guard_compare.hpp"
 
 namespace rbhd::testing {
 namespace {
 
 using Q = rational;
 
-void same_answer(const GuardResult<Q>& g, const GuardResult<Q>& e);
-
 void same_guard(const RandomSystem& s) {
   const Snapshot<Q> x = snapshot(s.m(), s.x, Input<Q>{Q(0), s.u});
   const GuardResult<Q> e = guard_by_enumeration(x, s.I);
-  for (const GuardResult<Q>& g : {guard_by_search(x, s.I), guard(x, s.I)}) same_answer(g, e);
+  for (const GuardResult<Q>& g : {guard_by_search(x, s.I), guard(x, s.I)}) RC_ASSERT(guard_difference(g, e) == "");
   RC_CLASSIFY(e.kind == Case::impulsive, "impact");
   RC_CLASSIFY(e.admissible.size() != 1, "empty or several");
   RC_CLASSIFY(e.scope.size() >= 4, "scope of 4+ rows");
-}
-
-void same_answer(const GuardResult<Q>& g, const GuardResult<Q>& e) {
-  RC_ASSERT(g.kind == e.kind);
-  RC_ASSERT(g.touching == e.touching);
-  RC_ASSERT(g.scope == e.scope);
-  RC_ASSERT(g.admissible.size() == e.admissible.size());
-  for (std::size_t i = 0; i < g.admissible.size(); ++i) {
-    const Candidate<Q>&a = g.admissible[i], &b = e.admissible[i];
-    RC_ASSERT(a.mode == b.mode);
-    RC_ASSERT(a.slip == b.slip);
-    RC_ASSERT(a.force == b.force);
-    RC_ASSERT(a.motion == b.motion);
-    RC_ASSERT(a.motion_unique == b.motion_unique);
-    RC_ASSERT(a.force_unique == b.force_unique);
-    RC_ASSERT(a.margin == b.margin);
-  }
-  RC_ASSERT(g.stays == e.stays);
-  RC_ASSERT(g.next == e.next);
-  RC_ASSERT(g.outlet == e.outlet);
-  RC_ASSERT(g.trend_order == e.trend_order);
-  RC_ASSERT(g.decided == e.decided);
 }
 
 /// The 2-D frictional system with sliding friction `none` instead, half of the time.

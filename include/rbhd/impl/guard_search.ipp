@@ -263,10 +263,28 @@ template <class S> GuardResult<S> guard_by_search(const Snapshot<S>& x, Mode I, 
   return g;
 }
 
+namespace detail {
+/// The number of candidates of a scope, capped just above `cap`: each normal is out, or in with each
+/// of its tangentials of the scope sticking or sliding ± (Coulomb) or free (none).
+inline std::size_t candidate_count(const ConstraintSet& K, Mode scope, SlidingFriction sliding, std::size_t cap) {
+  std::size_t count = 1;
+  for (auto k : (scope & K.normals()).indices()) {
+    std::size_t in = 1;
+    for (auto i : (scope & K.tangentials()).indices())
+      if (K.alpha(i) == k) in *= sliding == SlidingFriction::coulomb ? 3 : 2;
+    count *= 1 + in;
+    if (count > cap) return cap + 1;
+  }
+  return count;
+}
+}  // namespace detail
+
 template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order) {
-  // A scope of at most two rows has at most four candidates: trying them is cheaper than searching.
+  // Few candidates are cheaper to try than to search (README, "Guards that scale": a box on one
+  // corner, 10 candidates, 1.3 ms enumerated and 7.3 ms searched in rational).
   const Mode scope = impact(x) ? scope_iv(x) : scope_fa(x);
-  return scope.size() <= 2 ? guard_by_enumeration(x, I, max_trend_order) : guard_by_search(x, I, max_trend_order);
+  const bool few = detail::candidate_count(x.constraints(), scope, x.sliding, 16) <= 16;
+  return few ? guard_by_enumeration(x, I, max_trend_order) : guard_by_search(x, I, max_trend_order);
 }
 
 }  // namespace rbhd
