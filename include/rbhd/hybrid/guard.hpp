@@ -58,7 +58,7 @@ template <class S> struct GuardResult {
 template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order = default_trend_order);
 
 /// The same answer by the projection (frictionless scopes) or the pruned search, whatever the scope's
-/// size; guard() uses it for scopes of more than two rows and guard_by_enumeration otherwise.
+/// size; guard() uses it for scopes of more than 16 candidates and guard_by_enumeration otherwise.
 template <class S> GuardResult<S> guard_by_search(const Snapshot<S>& x, Mode I, int max_trend_order = default_trend_order);
 
 /// The same answer by trying every candidate (J, s) of the scope with one exact LP each: the
