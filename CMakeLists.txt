@@ -57,13 +57,21 @@ endif()
 
 # Model files, the JSON-lines oracle and the command line `rbhd` (docs/model-format.md, docs/protocol.md).
 add_library(rbhd_io src/model_file.cpp src/oracle/oracle.cpp src/oracle/codec_read.cpp src/oracle/codec_write.cpp
-  src/oracle/op_modes.cpp src/oracle/op_state.cpp src/oracle/op_simulate.cpp src/model_check.cpp
-  src/plot.cpp src/svg.cpp src/simulate_expression.cpp)
+  src/oracle/op_modes.cpp src/oracle/op_state.cpp src/oracle/op_simulate.cpp src/oracle/op_compare.cpp src/model_check.cpp
+  src/plot.cpp src/svg.cpp src/simulate_expression.cpp
+  src/compare/candidate.cpp src/compare/dense.cpp src/compare/events.cpp src/compare/compare.cpp src/compare/compare_svg.cpp)
 add_library(rbhd::rbhd_io ALIAS rbhd_io)
 target_include_directories(rbhd_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rbhd_io PUBLIC rbhd nlohmann_json::nlohmann_json PRIVATE simdjson::simdjson)
 target_compile_options(rbhd_io PRIVATE ${RBHD_WARNINGS})
-add_executable(rbhd_cli src/cli/main.cpp)
+# The reference scenario suite (scenarios/, made by tools/make_scenarios.py) and the models it uses are
+# compiled into the command line: `rbhd scenarios list|export|check`.
+file(GLOB rbhd_scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.json ${PROJECT_SOURCE_DIR}/examples/models/*.json)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/scenarios_embedded.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenarios_embedded.cpp "-DFILES=${rbhd_scenario_files}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${rbhd_scenario_files} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake VERBATIM)
+add_executable(rbhd_cli src/cli/main.cpp src/cli/compare_text.cpp src/cli/scenarios.cpp ${CMAKE_CURRENT_BINARY_DIR}/scenarios_embedded.cpp)
 set_target_properties(rbhd_cli PROPERTIES OUTPUT_NAME rbhd)
 target_link_libraries(rbhd_cli PRIVATE rbhd_io CLI11::CLI11)
 target_compile_options(rbhd_cli PRIVATE ${RBHD_WARNINGS})
@@ -84,6 +92,16 @@ add_executable(rbhd_battery bench/battery.cpp tests/battery.cpp)
 target_include_directories(rbhd_battery PRIVATE tests)
 target_link_libraries(rbhd_battery PRIVATE rbhd_io CLI11::CLI11)
 target_compile_options(rbhd_battery PRIVATE ${RBHD_WARNINGS})
+
+# Real peers (optional, built when the Debian packages are found): drivers that run scenarios of the
+# suite in another simulator and write candidate CSVs for `rbhd compare` (README "Real peers").
+find_package(mujoco 2.2 QUIET)  # libmujoco-dev
+if(mujoco_FOUND)
+  # ./build/rbhd_mujoco DIR/ball_drop.json --dt 0.001 > ball.csv   (DIR from `rbhd scenarios export DIR`)
+  add_executable(rbhd_mujoco bench/peers/mujoco_driver.cpp)
+  target_link_libraries(rbhd_mujoco PRIVATE mujoco::mujoco nlohmann_json::nlohmann_json)
+  target_compile_options(rbhd_mujoco PRIVATE ${RBHD_WARNINGS})
+endif()
 
 # The chapter walkthrough (README's main command).
 add_executable(chapter_walkthrough examples/01_chapter_walkthrough.cpp)

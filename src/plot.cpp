@@ -1,6 +1,8 @@
 // The CSV trajectory of a `simulate` answer (rbhd/io/plot.hpp).
 #include "rbhd/io/plot.hpp"
 
+#include "rbhd/compare/candidate.hpp"
+
 namespace rbhd {
 
 namespace {
@@ -17,7 +19,7 @@ void write_csv(std::ostream& out, const nlohmann::json& simulation, const ModelS
   out << "\n";
   for (const auto& p : simulation.at("trajectory")) {
     const Mode I = K.mode(p.at("mode").get<std::vector<std::string>>());
-    out << cell(p.at("t")) << "," << p.at("j") << "," << K.label(I);
+    out << cell(p.at("t")) << "," << p.at("j") << "," << csv_field(K.label(I));
     for (const auto& x : p.at("q")) out << "," << cell(x);
     for (const auto& x : p.at("qd")) out << "," << cell(x);
     for (std::size_t k = 0; k < K.size(); ++k) {

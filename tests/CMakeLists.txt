@@ -105,3 +105,17 @@ if(NOT RBHD_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   gtest_discover_tests(rbhd_fuzz_asan DISCOVERY_TIMEOUT 60 TEST_PREFIX "asan."
     PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=2000 seed=20261213;ASAN_OPTIONS=detect_leaks=1")
 endif()
+
+# rbhd compare and the reference scenarios (issue 11): compare's unit tests, and every scenario of the
+# suite re-run in double against its stored mp100 answer.
+add_executable(rbhd_compare_tests test_compare.cpp)
+target_link_libraries(rbhd_compare_tests PRIVATE rbhd_io GTest::gtest GTest::gtest_main)
+target_include_directories(rbhd_compare_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rbhd_compare_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
+target_compile_options(rbhd_compare_tests PRIVATE ${RBHD_WARNINGS})
+gtest_discover_tests(rbhd_compare_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME scenarios_check COMMAND rbhd_cli scenarios check)  # exit code 1 unless every scenario is reproduced
+if(TARGET rbhd_mujoco)
+  add_test(NAME peer_mujoco_ball COMMAND ${CMAKE_COMMAND} -DRBHD=$<TARGET_FILE:rbhd_cli> -DMUJOCO=$<TARGET_FILE:rbhd_mujoco>
+           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/peer_mujoco -P ${CMAKE_CURRENT_SOURCE_DIR}/peers/mujoco_ball.cmake)
+endif()

@@ -13,6 +13,11 @@
 
 using json = nlohmann::json;
 
+namespace rbhd {
+void print_compare(std::ostream& o, const json& answer, const ConstraintSet& K);  // src/cli/compare_text.cpp
+int run_scenarios(const std::string& action, const std::vector<std::string>& args, bool as_json);  // src/cli/scenarios.cpp
+}
+
 namespace {
 
 std::vector<std::string> split(const std::string& s) {
@@ -173,12 +178,29 @@ int main(int argc, char** argv) {
   sim->add_option("--output-step", output_step, "spacing of the dense output points (--csv, --svg)");
   sim->add_option("--csv", csv, "write the trajectory (t, j, mode, q, qd, λ, gaps) to this file");
   sim->add_option("--svg", svg, "draw the execution to this SVG file");
+  std::string candidate, gap_tol, vel_tol, compare_tol;
+  auto* cmp = app.add_subcommand("compare", "another simulator's trajectory (CSV) against rbhd's execution from its first state");
+  common(cmp);
+  cmp->add_option("candidate", candidate, "the candidate trajectory: CSV with columns t, q_<coordinate>…, qd_<coordinate>…")->required();
+  cmp->add_option("--mode", mode, "the candidate's first mode (default: read from its first row)");
+  cmp->add_option("--u", u, "input, comma-separated");
+  cmp->add_option("--gap-tol", gap_tol, "a gap within this is touching (default 1e-6)");
+  cmp->add_option("--vel-tol", vel_tol, "a velocity within this is zero (default gap-tol / median row spacing)");
+  cmp->add_option("--tol", compare_tol, "agreement tolerance, relative (default 1e-9)");
+  cmp->add_option("--svg", svg, "draw the reference and the candidate overlaid to this SVG file");
+  std::string scenario_action;
+  std::vector<std::string> scenario_args;
+  auto* scen = app.add_subcommand("scenarios", "the reference scenario suite: list [--json], export DIR, check [NAME…]");
+  scen->add_option("action", scenario_action, "list, export or check")->required()->check(CLI::IsMember({"list", "export", "check"}));
+  scen->add_option("args", scenario_args, "export: the directory; check: scenario names (default all)");
+  scen->add_flag("--json", as_json, "list as JSON");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // --help succeeds; every usage error is exit code 2
   }
   const std::string op = app.get_subcommands().front()->get_name();
+  if (op == "scenarios") return rbhd::run_scenarios(scenario_action, scenario_args, as_json);
 
   std::map<std::string, std::string> overrides;
   for (const auto& p : params) {
@@ -227,6 +249,12 @@ int main(int argc, char** argv) {
     if (max_events > 0) req["max_events"] = max_events;
     if (!csv.empty() || !svg.empty()) req["trajectory"] = true;
   }
+  if (op == "compare") {
+    req["csv"] = candidate;
+    for (const auto& [key, value] : {std::pair{"gap_tol", gap_tol}, std::pair{"vel_tol", vel_tol}, std::pair{"tol", compare_tol}})
+      if (!value.empty()) req[key] = value;
+    if (!svg.empty()) req["trajectory"] = true;
+  }
   if (op == "simulate" && (progress || isatty(STDERR_FILENO))) {
     oracle->on_progress([](const std::string& t, std::size_t events) {
       std::cerr << "rbhd simulate: t = " << t << ", " << events << " events so far\n";
@@ -245,6 +273,19 @@ int main(int argc, char** argv) {
     }
     if (!as_json) a.erase("trajectory");
   }
+  if (op == "compare" && a["ok"].get<bool>() && !svg.empty()) {
+    std::ofstream file(svg);
+    if (file) rbhd::write_compare_svg(file, a, oracle->spec());
+    if (!file) {
+      std::cerr << "rbhd: cannot write " << svg << "\n";
+      return 2;
+    }
+    if (!as_json) a.erase("trajectory");
+  }
+  if (op == "compare" && a["ok"].get<bool>() && !as_json) {
+    rbhd::print_compare(std::cout, a, oracle->spec().K);
+    return a["verdict"] == "agrees" ? 0 : 1;
+  }
   if (as_json) {
     std::cout << a.dump() << "\n";
   } else if (a["ok"].get<bool>()) {
@@ -257,6 +298,7 @@ int main(int argc, char** argv) {
     const std::string status = a["status"].get<std::string>();
     return status == "step_failure" || status == "instantaneous_cycle" ? 1 : 0;
   }
+  if (op == "compare" && a["ok"].get<bool>()) return a["verdict"] == "agrees" ? 0 : 1;  // like diff(1)
   if (a["ok"].get<bool>()) return 0;
   return rbhd::is_query_error(a["error"]["code"].get<std::string>()) ? 1 : 2;
 }

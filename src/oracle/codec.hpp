@@ -137,6 +137,8 @@ class TreeWriter {
   void null() { put(nullptr); }
   void integer(std::int64_t i) { put(i); }
   void unsigned_integer(std::uint64_t u) { put(u); }
+  /// A whole JSON value (the compare op builds its answer as a tree).
+  void value(json v) { put(std::move(v)); }
   template <class S> void number(const S& x) {
     if constexpr (std::is_same_v<S, double>) put(x);
     else put(to_string(x));
@@ -208,6 +210,8 @@ class JsonRequest {
   std::size_t to_size(const char* key) const { return r_[key].get<std::size_t>(); }
   bool flag(const char* key, bool otherwise) const { return r_.value(key, otherwise); }
   std::string text(const char* key, const std::string& otherwise) const { return r_.value(key, otherwise); }
+  /// The request itself (fields that are not flat: compare's "rows").
+  const json& raw() const { return r_; }
 
  private:
   const json& r_;

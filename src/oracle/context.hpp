@@ -75,6 +75,8 @@ template <class S, class R, class W> void flow_op(Context& c, const R& r, W& w);
 template <class S, class R, class W> void reset_op(Context& c, const R& r, W& w);
 template <class S, class R, class W> void guard_op(Context& c, const R& r, W& w);
 template <class S, class R, class W> void simulate_op(Context& c, const R& r, W& w);
+/// A candidate trajectory against the reference (src/oracle/op_compare.cpp); JSON requests only.
+template <class S> void compare_op(Context& c, const JsonRequest& r, TreeWriter& w);
 /// Model validation (src/model_check.cpp).
 template <class S, class W> void check_op(const ModelSpec& spec, W& w);
 

@@ -40,9 +40,12 @@ template <class S, class R, class W> void answer_op(Context& c, std::string_view
   else if (op == "guard") guard_op<S>(c, r, w);
   else if (op == "simulate") simulate_op<S>(c, r, w);
   else if (op == "check") check_op<S>(c.spec, w);
-  else
+  else if (op == "compare") {
+    if constexpr (std::is_same_v<R, JsonRequest>) compare_op<S>(c, r, w);
+    else throw NotFast();  // its rows are arrays of arrays: the JSON tree reads them
+  } else
     throw Error("unknown_op", "unknown op '" + std::string(op) +
-                                  "' (modes, transitions, achievable, domain, flow, reset, guard, simulate, check)");
+                                  "' (modes, transitions, achievable, domain, flow, reset, guard, simulate, check, compare)");
 }
 
 template <class R, class W> void answer_op(Context& c, std::string_view op, std::string_view scalar, const R& r, W& w) {

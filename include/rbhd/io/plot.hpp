@@ -19,4 +19,8 @@ void write_csv(std::ostream& out, const nlohmann::json& simulation, const ModelS
 /// and of the contact forces λ.
 void write_svg(std::ostream& out, const nlohmann::json& simulation, const ModelSpec& spec);
 
+/// The SVG of a `compare` answer with "trajectory": true: per coordinate and per gap against t, the
+/// reference and the candidate overlaid, with the events marked.
+void write_compare_svg(std::ostream& out, const nlohmann::json& comparison, const ModelSpec& spec);
+
 }  // namespace rbhd

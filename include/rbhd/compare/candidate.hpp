@@ -1,0 +1,48 @@
+// rbhd — another simulator's trajectory, the candidate of `rbhd compare` (docs/protocol.md §3 compare):
+// rows (t, q, qd) in the coordinates of a model, with optional contact forces λ per constraint.
+//
+// Read from CSV (RFC 4180: a quoted field may hold commas, quotes as "" and line breaks) with a header
+// naming the columns t, q_<coordinate>…, qd_<coordinate>… and optionally lambda_<constraint>…; any
+// other column is ignored, so `rbhd simulate --csv` output is a candidate. Rows are in non-decreasing
+// t (two rows at one t are a jump: the state before and after an event).
+#pragma once
+
+#include "rbhd/io/model_file.hpp"
+#include "rbhd/model/model.hpp"
+
+#include <istream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rbhd {
+
+struct CandidateTrajectory {
+  std::string source;                 ///< the file (or "rows"), for messages
+  std::vector<double> t;
+  std::vector<State<double>> x;
+  /// Per row, per constraint of K: the candidate's λ_k, absent when there is no column or the cell is empty.
+  std::vector<std::vector<std::optional<double>>> lambda;
+  bool has_lambda = false;            ///< some lambda_ column was given
+  std::vector<std::string> where;     ///< per row: "row 3 (line 4)", for messages
+  std::size_t size() const { return t.size(); }
+};
+
+/// The records of an RFC 4180 text: fields, quotes removed; `lines[r]` is the line record r starts on.
+/// Errors: parse_error (a quote that does not close, text after a closing quote).
+std::vector<std::vector<std::string>> read_csv_records(std::istream& in, const std::string& source, std::vector<std::size_t>* lines = nullptr);
+
+/// The candidate from a header and its rows of cells (text). Errors name the row and the column:
+/// dimension_mismatch (a missing t/q_/qd_ column, a row of the wrong length, fewer than two rows),
+/// not_a_number (a cell that is not a finite number), parse_error (t decreasing).
+CandidateTrajectory candidate_from_cells(const ModelSpec& spec, const std::vector<std::string>& header,
+                                         const std::vector<std::vector<std::string>>& rows, const std::string& source,
+                                         const std::vector<std::string>& where);
+
+/// The candidate from a CSV file (read_csv_records, then candidate_from_cells).
+CandidateTrajectory read_candidate_csv(const ModelSpec& spec, const std::string& path);
+
+/// A CSV field as RFC 4180 writes it: quoted (quotes doubled) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& s);
+
+}  // namespace rbhd

@@ -1,0 +1,111 @@
+// rbhd — a candidate trajectory against rbhd's execution from its first state (docs/protocol.md §3
+// compare): events aligned, state errors on the reference's dense output at the candidate's times,
+// penetration, energy, the plastic reset (9) at the candidate's own impacts, and its contact forces.
+//
+// The candidate's contact set at a row (its "mode"): the normals k with a_k(q) ≤ gap_tol and
+// |A_k qd| ≤ vel_tol, with their tangential rows i when |A_i qd| ≤ vel_tol. Its events are the rows
+// where that set changes; an impact (a normal joins) is dated where the gap reached 0 (linear
+// interpolation between the rows around it), and a bounce (the normal velocity turns from
+// approaching to separating within the band, the set unchanged) is an event from the set to itself.
+#pragma once
+
+#include "rbhd/compare/candidate.hpp"
+#include "rbhd/hybrid/simulate.hpp"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rbhd {
+
+struct CompareOptions {
+  std::optional<Mode> mode;  ///< the candidate's first mode; inferred from its first row if absent
+  double gap_tol = 1e-6;     ///< a gap within this is touching
+  double vel_tol = 0;        ///< a velocity within this is zero; 0: gap_tol / (median row spacing)
+  double tol = 1e-9;         ///< agreement: |dt| ≤ tol (1 + |t|), state errors ≤ tol (1 + scale), resets ≤ tol (1 + |qd⁻|)
+};
+
+/// What compare needs of a model, in double, at the request's input u.
+struct CompareModel {
+  const ConstraintSet* K = nullptr;
+  std::vector<std::string> coordinates;
+  std::function<Snapshot<double>(const State<double>&)> snapshot;
+  /// V(q) when the energy ½ qdᵀ M qd + V is conserved by the flow (no inputs or forces); else empty.
+  std::function<double(const Vec<double>&)> potential;
+  std::function<Simulation<double>(Mode, const State<double>&, double t0, double until)> simulate;
+};
+
+/// One reference event (an instant: a chain at one t is one event, from its first mode to its
+/// last), with the candidate's event matched to it.
+struct MatchedEvent {
+  double t_reference = 0;
+  std::optional<double> t_candidate;  ///< absent: missing in the candidate
+  Mode from, to;
+  std::string cause;                  ///< the reference's first cause (impact, liftoff, …)
+  std::optional<std::size_t> constraint;
+};
+
+struct CandidateEvent {
+  double t = 0;
+  std::size_t row = 0;  ///< the row where the candidate is in `to`
+  Mode from, to;
+  bool bounce = false;  ///< an impact that left the contact set unchanged
+};
+
+struct ResetCheck {
+  double t = 0;
+  std::size_t row = 0;                    ///< the candidate's row after the impact
+  Vec<double> qd_minus, expected, candidate;
+  double error = 0;                       ///< ‖candidate − expected‖∞
+  bool violation = false;
+};
+
+struct ForceViolation {
+  double t = 0;
+  std::size_t row = 0;
+  std::size_t constraint = 0;
+  std::string kind;  ///< negative_normal_force, outside_friction_cone, friction_not_opposing_sliding
+  double value = 0;  ///< by how much
+};
+
+struct StateError {
+  double max = 0, t = 0;          ///< the largest error (relative: /(1 + scale)) and where
+  std::string component;          ///< "q_x", "qd_theta", …
+  std::vector<double> per_component;  ///< absolute, q then qd
+};
+
+struct Comparison {
+  Simulation<double> reference;
+  Mode start_mode;
+  double start_projection = 0;    ///< how far the first state was moved onto start_mode's manifold
+  double vel_tol = 0;             ///< the velocity tolerance used
+  std::vector<MatchedEvent> events;
+  std::vector<CandidateEvent> candidate_events, extra_events;
+  StateError error_total, error_before;  ///< over all rows, and up to the first missing or extra event
+  std::optional<double> first_discrepancy;  ///< the time of the first missing or extra event
+  struct Penetration {
+    double depth = 0, t = 0;
+    std::size_t row = 0;
+    std::optional<std::size_t> constraint;
+  } penetration;
+  struct Energy {
+    bool available = false;
+    double max_gain = 0, t = 0;           ///< the largest gain between consecutive rows of one contact set
+    std::vector<std::pair<double, double>> at_events;  ///< (t, gain across the candidate event)
+  } energy;
+  std::vector<ResetCheck> resets;          ///< every candidate impact
+  std::vector<ForceViolation> force_violations;
+  /// Per candidate row: the reference state at its time (after the event, at an event instant).
+  std::vector<State<double>> reference_at_rows;
+  std::vector<Vec<double>> candidate_gaps, reference_gaps;  ///< per row, per constraint
+  bool agrees = false;
+  std::string verdict;                     ///< "agrees", or the first difference in words
+  std::vector<std::string> differences;    ///< every difference in words, in time order
+};
+
+/// The comparison. Errors: state_not_in_domain (the first row penetrates, naming it and the
+/// constraint), not_a_mode (a given mode), and the model's own (singular mass at a row, …).
+Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const CompareOptions& o);
+
+}  // namespace rbhd

@@ -1,0 +1,162 @@
+// Reading a candidate trajectory (rbhd/compare/candidate.hpp): RFC 4180 records, then the columns
+// t, q_<coordinate>, qd_<coordinate>, lambda_<constraint> by name.
+#include "rbhd/compare/candidate.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace rbhd {
+
+std::vector<std::vector<std::string>> read_csv_records(std::istream& in, const std::string& source, std::vector<std::size_t>* lines) {
+  std::vector<std::vector<std::string>> records;
+  std::vector<std::string> record;
+  std::string field;
+  std::size_t line = 1, record_line = 1, quote_line = 0;
+  bool quoted = false, after_quote = false, any = false;
+  const auto end_field = [&] {
+    record.push_back(std::move(field));
+    field.clear();
+    after_quote = false;
+  };
+  const auto end_record = [&] {
+    end_field();
+    if (!(record.size() == 1 && record[0].empty())) {  // blank lines are skipped
+      records.push_back(std::move(record));
+      if (lines) lines->push_back(record_line);
+    }
+    record.clear();
+    any = false;
+  };
+  char c;
+  while (in.get(c)) {
+    if (quoted) {
+      if (c == '"') {
+        if (in.peek() == '"') in.get(c), field += '"';
+        else quoted = false, after_quote = true;
+      } else {
+        if (c == '\n') ++line;
+        field += c;
+      }
+      continue;
+    }
+    if (!any) record_line = line, any = true;
+    if (c == ',') {
+      end_field();
+    } else if (c == '\n' || c == '\r') {
+      if (c == '\r' && in.peek() == '\n') in.get(c);
+      end_record();
+      ++line;
+    } else if (c == '"' && field.empty() && !after_quote) {
+      quoted = true, quote_line = line;
+    } else {
+      RBHD_THROW_UNLESS(!after_quote, "parse_error", source << ": line " << line << ": text after a closing quote");
+      field += c;
+    }
+  }
+  RBHD_THROW_UNLESS(!quoted, "parse_error", source << ": the quote opened on line " << quote_line << " does not close");
+  if (any || !field.empty() || !record.empty()) end_record();
+  return records;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+namespace {
+
+/// A cell as a finite double; not_a_number naming the place otherwise.
+double number(const std::string& cell, const std::string& where, const std::string& column) {
+  std::size_t b = cell.find_first_not_of(" \t"), e = cell.find_last_not_of(" \t");
+  const std::string s = b == std::string::npos ? std::string() : cell.substr(b, e - b + 1);
+  double v = 0;
+  const char* first = s.data() + (!s.empty() && s[0] == '+' ? 1 : 0);
+  const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), v);
+  RBHD_THROW_UNLESS(!s.empty() && ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(v), "not_a_number",
+                    where << ", column '" << column << "': '" << cell << "' is not a finite number");
+  return v;
+}
+
+}  // namespace
+
+CandidateTrajectory candidate_from_cells(const ModelSpec& spec, const std::vector<std::string>& header,
+                                         const std::vector<std::vector<std::string>>& rows, const std::string& source,
+                                         const std::vector<std::string>& where) {
+  std::map<std::string, std::size_t> column;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    std::string h = header[i];
+    const std::size_t b = h.find_first_not_of(" \t"), e = h.find_last_not_of(" \t");
+    h = b == std::string::npos ? std::string() : h.substr(b, e - b + 1);
+    RBHD_THROW_UNLESS(!column.count(h) || h.empty(), "parse_error", source << ": column '" << h << "' appears twice in the header");
+    column[h] = i;
+  }
+  const auto need = [&](const std::string& name) {
+    const auto it = column.find(name);
+    std::string all;
+    for (const auto& c : spec.coordinates) all += (all.empty() ? "" : ", ") + c;
+    RBHD_THROW_UNLESS(it != column.end(), "dimension_mismatch",
+                      source << ": no column '" << name << "' (the header needs t, q_<coordinate> and qd_<coordinate> for "
+                             << spec.name << "'s coordinates " << all << ")");
+    return it->second;
+  };
+  const std::size_t ct = need("t");
+  std::vector<std::size_t> cq, cqd;
+  for (const auto& c : spec.coordinates) cq.push_back(need("q_" + c)), cqd.push_back(need("qd_" + c));
+  std::vector<std::optional<std::size_t>> cl(spec.K.size());
+  CandidateTrajectory r;
+  r.source = source;
+  for (std::size_t k = 0; k < spec.K.size(); ++k) {
+    const auto it = column.find("lambda_" + spec.K[k].name);
+    if (it != column.end()) cl[k] = it->second, r.has_lambda = true;
+  }
+  RBHD_THROW_UNLESS(rows.size() >= 2, "dimension_mismatch", source << ": a trajectory needs at least two rows, it has " << rows.size());
+  const auto n = spec.n();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    const std::string& at = where[i];
+    RBHD_THROW_UNLESS(row.size() == header.size(), "dimension_mismatch",
+                      source << ": " << at << " has " << row.size() << " fields, the header " << header.size());
+    const double t = number(row[ct], source + ": " + at, "t");
+    RBHD_THROW_UNLESS(r.t.empty() || t >= r.t.back(), "parse_error",
+                      source << ": " << at << ", column 't': t = " << row[ct] << " is before the previous row's t = " << r.t.back()
+                             << " (rows must be in increasing t)");
+    State<double> x{Vec<double>(n), Vec<double>(n)};
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      x.q[j] = number(row[cq[u]], source + ": " + at, "q_" + spec.coordinates[u]);
+      x.qd[j] = number(row[cqd[u]], source + ": " + at, "qd_" + spec.coordinates[u]);
+    }
+    std::vector<std::optional<double>> lambda(spec.K.size());
+    for (std::size_t k = 0; k < spec.K.size(); ++k) {
+      if (!cl[k] || row[*cl[k]].find_first_not_of(" \t") == std::string::npos) continue;
+      lambda[k] = number(row[*cl[k]], source + ": " + at, "lambda_" + spec.K[k].name);
+    }
+    r.t.push_back(t);
+    r.x.push_back(std::move(x));
+    r.lambda.push_back(std::move(lambda));
+    r.where.push_back(at);
+  }
+  return r;
+}
+
+CandidateTrajectory read_candidate_csv(const ModelSpec& spec, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  RBHD_THROW_UNLESS(in, "parse_error", "cannot read the candidate '" << path << "'");
+  std::vector<std::size_t> lines;
+  auto records = read_csv_records(in, path, &lines);
+  RBHD_THROW_UNLESS(!records.empty(), "parse_error", path << ": empty file (a header line and rows are needed)");
+  std::vector<std::string> header = std::move(records.front());
+  if (!header.empty() && header[0].rfind("\xEF\xBB\xBF", 0) == 0) header[0].erase(0, 3);  // a UTF-8 byte order mark
+  records.erase(records.begin());
+  std::vector<std::string> where;
+  for (std::size_t i = 0; i < records.size(); ++i)
+    where.push_back("row " + std::to_string(i + 1) + " (line " + std::to_string(lines[i + 1]) + ")");
+  return candidate_from_cells(spec, header, records, path, where);
+}
+
+}  // namespace rbhd

@@ -1,0 +1,49 @@
+// The pieces of `compare` (rbhd/compare/compare.hpp), one file each: the reference's dense output
+// (dense.cpp), the candidate's contact sets and events and their alignment (events.cpp), the report
+// (compare.cpp).
+#pragma once
+
+#include "rbhd/compare/compare.hpp"
+
+namespace rbhd::compare_detail {
+
+/// The reference execution as piecewise cubic Hermite curves, one per arc: q from (q, qd) and qd from
+/// (qd, q̈) at the knots (the execution's step ends, its event states, q̈ from F_I at each), so the
+/// error between knots is O(h⁴) in both.
+class DenseReference {
+ public:
+  DenseReference(const Simulation<double>& run, Mode start_mode, const State<double>& start, double t0,
+                 const std::function<Snapshot<double>(const State<double>&)>& snapshot);
+  /// The reference states at t, one per arc whose span holds t (two at an event instant, in order:
+  /// before, after); empty outside the execution.
+  std::vector<State<double>> at(double t) const;
+
+ private:
+  struct Knot {
+    double t;
+    State<double> x;
+    Vec<double> qdd;
+  };
+  std::vector<std::vector<Knot>> arcs_;
+};
+
+/// Per candidate row: the gaps a_α(k)(q) and velocities A_k qd of every constraint k, and the contact set.
+struct Rows {
+  std::vector<Vec<double>> gap, vel;
+  std::vector<Mode> set;
+};
+Rows contact_rows(const CompareModel& m, const CandidateTrajectory& c, double gap_tol, double vel_tol);
+/// The contact set of one row (the rule of rbhd/compare/compare.hpp).
+Mode contact_set(const ConstraintSet& K, const Vec<double>& gap, const Vec<double>& vel, double gap_tol, double vel_tol);
+
+/// The candidate's events, dated (rbhd/compare/compare.hpp).
+std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const CandidateTrajectory& c, const Rows& r, double gap_tol, double vel_tol);
+
+/// The reference's events, one per instant (a chain at one t is one event).
+std::vector<MatchedEvent> reference_events(const Simulation<double>& run);
+
+/// Aligns the two event lists in order (a match needs equal from and to; each costs |dt| / span, each
+/// unmatched event 1, the least total is taken); fills t_candidate and returns the unmatched candidate events.
+std::vector<CandidateEvent> align(std::vector<MatchedEvent>& reference, const std::vector<CandidateEvent>& candidate, double span);
+
+}  // namespace rbhd::compare_detail

@@ -1,0 +1,157 @@
+// The candidate's contact sets and events, the reference's events by instant, and their alignment
+// (src/compare/detail.hpp).
+#include "compare/detail.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rbhd::compare_detail {
+
+Mode contact_set(const ConstraintSet& K, const Vec<double>& gap, const Vec<double>& vel, double gap_tol, double vel_tol) {
+  Mode I;
+  for (std::size_t k = 0; k < K.size(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    if (K.is_normal(k) && gap[i] <= gap_tol && std::abs(vel[i]) <= vel_tol) I = I.with(k);
+  }
+  for (std::size_t k = 0; k < K.size(); ++k)
+    if (!K.is_normal(k) && I.contains(K.alpha(k)) && std::abs(vel[static_cast<Eigen::Index>(k)]) <= vel_tol) I = I.with(k);
+  return I;
+}
+
+Rows contact_rows(const CompareModel& m, const CandidateTrajectory& c, double gap_tol, double vel_tol) {
+  Rows r;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    Snapshot<double> s;
+    try {
+      s = m.snapshot(c.x[i]);
+    } catch (const Error& e) {
+      throw Error(e.code(), c.source + ": " + c.where[i] + ": " + e.what());
+    }
+    r.gap.push_back(s.gap);
+    r.vel.push_back(s.A * s.qd);
+    r.set.push_back(contact_set(*m.K, r.gap.back(), r.vel.back(), gap_tol, vel_tol));
+  }
+  return r;
+}
+
+namespace {
+
+double idx(const Vec<double>& v, std::size_t k) { return v[static_cast<Eigen::Index>(k)]; }
+
+/// Where y (sampled at the rows [from, to]) first reaches 0 going down, by linear interpolation.
+std::optional<double> first_zero(const CandidateTrajectory& c, std::size_t from, std::size_t to, const std::function<double(std::size_t)>& y) {
+  for (std::size_t a = from; a < to; ++a) {
+    const double ya = y(a), yb = y(a + 1);
+    if (ya > 0 && yb <= 0) return c.t[a] + (c.t[a + 1] - c.t[a]) * ya / (ya - yb);
+    if (a == from && ya <= 0) return c.t[a];
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const CandidateTrajectory& c, const Rows& r, double gap_tol, double vel_tol) {
+  std::vector<CandidateEvent> events;
+  std::size_t previous = 0;  // the row of the previous event (or the first row)
+  for (std::size_t k = 1; k < c.size(); ++k) {
+    const Mode from = r.set[k - 1], to = r.set[k];
+    if (from == to) {
+      // A bounce: a normal outside the set turns from approaching to separating near its surface.
+      for (auto n : K.normals().minus(to).indices()) {
+        const double va = idx(r.vel[k - 1], n), vb = idx(r.vel[k], n), ga = idx(r.gap[k - 1], n);
+        if (va < -vel_tol && vb > vel_tol && ga + va * (c.t[k] - c.t[k - 1]) <= gap_tol) {
+          events.push_back({c.t[k - 1] + std::max(0.0, ga) / -va, k, from, to, true});
+          previous = k;
+          break;
+        }
+      }
+      continue;
+    }
+    // The instant: a jump written as two rows at one t, if there is one since the previous event;
+    // else a joining normal's gap reaching 0, a joining tangential's velocity reaching 0, or a
+    // leaving constraint's velocity extrapolated back to 0 from the rows after it.
+    std::optional<double> t;
+    for (std::size_t i = previous + 1; i <= k && !t; ++i)
+      if (c.t[i] == c.t[i - 1]) t = c.t[i];
+    const Mode joined = to.minus(from), left = from.minus(to);
+    for (auto j : (joined & K.normals()).indices()) {
+      if (t) break;
+      t = first_zero(c, previous, k, [&](std::size_t a) { return idx(r.gap[a], j); });
+      for (std::size_t b = previous; b <= k && !t; ++b)
+        if (idx(r.gap[b], j) <= gap_tol) t = c.t[b];
+    }
+    for (auto j : joined.minus(K.normals()).indices()) {
+      if (t) break;
+      const double sign = idx(r.vel[previous], j) < 0 ? -1 : 1;
+      t = first_zero(c, previous, k, [&](std::size_t a) { return sign * idx(r.vel[a], j); });
+    }
+    for (auto j : left.indices()) {
+      if (t || k + 1 >= c.size() || !(c.t[k + 1] > c.t[k])) break;
+      const double v0 = std::abs(idx(r.vel[k], j)), v1 = std::abs(idx(r.vel[k + 1], j));
+      if (v1 > v0) t = std::clamp(c.t[k] - v0 * (c.t[k + 1] - c.t[k]) / (v1 - v0), c.t[previous], c.t[k]);
+    }
+    events.push_back({t.value_or(c.t[k]), k, from, to, false});
+    previous = k;
+  }
+  return events;
+}
+
+std::vector<MatchedEvent> reference_events(const Simulation<double>& run) {
+  std::vector<MatchedEvent> r;
+  for (const auto& e : run.events) {
+    if (!r.empty() && r.back().t_reference == e.t) {
+      r.back().to = e.to;  // a chain at the same instant
+      continue;
+    }
+    r.push_back({e.t, std::nullopt, e.from, e.to, to_string(e.cause), e.constraint});
+  }
+  std::erase_if(r, [](const MatchedEvent& e) { return e.from == e.to; });
+  return r;
+}
+
+std::vector<CandidateEvent> align(std::vector<MatchedEvent>& ref, const std::vector<CandidateEvent>& cand, double span) {
+  const std::size_t m = ref.size(), n = cand.size();
+  const double scale = span > 0 ? span : 1;
+  std::vector<CandidateEvent> extra;
+  if (m * n > 4'000'000) {  // too many for the table: match greedily in order
+    std::size_t j = 0;
+    for (auto& e : ref) {
+      std::size_t k = j;
+      while (k < n && !(cand[k].from == e.from && cand[k].to == e.to)) ++k;
+      if (k == n) continue;
+      for (; j < k; ++j) extra.push_back(cand[j]);
+      e.t_candidate = cand[k].t, j = k + 1;
+    }
+    for (; j < n; ++j) extra.push_back(cand[j]);
+    return extra;
+  }
+  // cost[i][j]: the least cost of aligning ref[i..] with cand[j..].
+  std::vector<double> cost((m + 1) * (n + 1), 0);
+  const auto at = [&](std::size_t i, std::size_t j) -> double& { return cost[i * (n + 1) + j]; };
+  for (std::size_t i = m + 1; i-- > 0;) {
+    for (std::size_t j = n + 1; j-- > 0;) {
+      if (i == m && j == n) continue;
+      double best = std::numeric_limits<double>::infinity();
+      if (i < m) best = std::min(best, 1 + at(i + 1, j));
+      if (j < n) best = std::min(best, 1 + at(i, j + 1));
+      if (i < m && j < n && ref[i].from == cand[j].from && ref[i].to == cand[j].to)
+        best = std::min(best, std::abs(cand[j].t - ref[i].t_reference) / scale + at(i + 1, j + 1));
+      at(i, j) = best;
+    }
+  }
+  std::size_t i = 0, j = 0;
+  while (i < m || j < n) {
+    if (i < m && j < n && ref[i].from == cand[j].from && ref[i].to == cand[j].to &&
+        at(i, j) == std::abs(cand[j].t - ref[i].t_reference) / scale + at(i + 1, j + 1)) {
+      ref[i++].t_candidate = cand[j++].t;
+    } else if (i < m && at(i, j) == 1 + at(i + 1, j)) {
+      ++i;
+    } else {
+      extra.push_back(cand[j++]);
+    }
+  }
+  return extra;
+}
+
+}  // namespace rbhd::compare_detail

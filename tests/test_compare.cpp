@@ -1,0 +1,232 @@
+// rbhd compare (rbhd/compare/compare.hpp, docs/protocol.md §4 compare): rbhd's own trajectories agree
+// at rounding level; doctored ball drops (an elastic bounce, a missed impact, a penetrating rest, a
+// late impact, a pulling contact force) are each named; bad candidates get coded errors naming the row
+// and the column; the CSV reader follows RFC 4180.
+#include "model_files.hpp"
+
+#include "rbhd/compare/candidate.hpp"
+#include "rbhd/io/oracle.hpp"
+#include "rbhd/io/plot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace rbhd::testing {
+namespace {
+
+using json = nlohmann::json;
+constexpr double g = 9.81;
+const double T = std::sqrt(2 / g);  // the ball from y = 1 lands at T
+
+/// rbhd simulate's --csv of an execution, written to a file; returns its path.
+std::string own_csv(Oracle& o, const json& request, const std::string& name) {
+  json r = request;
+  r["op"] = "simulate", r["trajectory"] = true;
+  const json a = o.answer(r);
+  EXPECT_TRUE(a["ok"].get<bool>()) << a.dump();
+  const std::string path = ::testing::TempDir() + "rbhd_compare_" + name + ".csv";
+  std::ofstream f(path);
+  write_csv(f, a, o.spec());
+  return path;
+}
+
+json compare_csv(Oracle& o, const std::string& path, json extra = json::object()) {
+  extra["op"] = "compare", extra["csv"] = path;
+  return o.answer(extra);
+}
+
+struct OwnCase {
+  const char* model;
+  const char* request;
+};
+
+// The candidate is rbhd's own CSV (17 digits, the rows at each event written twice: before and after).
+TEST(Compare, OwnCsvAgreesAtRoundingLevel) {
+  for (const OwnCase& c : {OwnCase{"ball.json", R"({"mode":[],"q":[0,1],"qd":[1,0],"until":1})"},
+                           OwnCase{"bar.json", R"({"mode":[],"q":[0,1,0.3],"qd":[0,0,0],"until":1})"},
+                           OwnCase{"chapter.json", R"({"mode":[],"q":[0,0],"qd":[0.5,-2],"u":[0,1],"until":5})"},
+                           OwnCase{"disk.json", R"({"mode":["floor"],"q":[0,0.5,0],"qd":[3,0,0],"until":1})"},
+                           OwnCase{"pendulum_wall.json", R"({"mode":[],"q":[-0.5],"qd":[0],"until":2})"}}) {
+    SCOPED_TRACE(c.model);
+    Oracle o(load_model(model_path(c.model)));
+    json req = json::parse(c.request);
+    json a = compare_csv(o, own_csv(o, req, c.model), req.contains("u") ? json{{"u", req["u"]}} : json::object());
+    ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+    EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
+    EXPECT_LT(a["max_state_error"]["total"]["relative"].get<double>(), 1e-12);
+    EXPECT_FALSE(a["events"].empty());
+    for (const auto& e : a["events"]) {
+      ASSERT_FALSE(e["missing"].get<bool>()) << e.dump();
+      EXPECT_LT(std::abs(e["dt"].get<double>()), 1e-12) << e.dump();
+    }
+    EXPECT_TRUE(a["extra_events"].empty()) << a["extra_events"].dump();
+    EXPECT_TRUE(a["reset_violations"].empty()) << a["reset_violations"].dump();
+    EXPECT_TRUE(a["force_violations"].empty()) << a["force_violations"].dump();
+  }
+}
+
+// The box's modes are written "BL,BLt": the CSV's mode field is quoted (RFC 4180) and reads back.
+TEST(Compare, OwnCsvWithCommasInTheModeReadsBack) {
+  Oracle o(load_model(model_path("box.json")));
+  const std::string path = own_csv(o, json::parse(R"({"mode":[],"q":[0,0.3,0.2],"qd":[0,0,0],"until":1})"), "box");
+  std::ifstream in(path);
+  const auto records = read_csv_records(in, path);
+  ASSERT_GT(records.size(), 2u);
+  for (const auto& r : records) ASSERT_EQ(r.size(), records.front().size());
+  json a = compare_csv(o, path);
+  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+  EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
+}
+
+/// A ball drop from (0, 1) at rest sampled every dt, with the rows at the impact before and after.
+/// `after(t)` gives (y, ẏ) from T on.
+json drop_rows(double dt, double until, const std::function<std::pair<double, double>(double)>& after, double t_impact = T,
+               double gravity = g) {
+  json rows = json::array();
+  for (int k = 0;; ++k) {
+    const double t = k * dt;
+    if (t > until) break;
+    if (t < t_impact) rows.push_back({t, 0, 1 - gravity * t * t / 2, 0, -gravity * t});
+    if (t < t_impact && (k + 1) * dt >= t_impact) {
+      rows.push_back({t_impact, 0, 0, 0, -gravity * t_impact});
+      const auto [y, v] = after(t_impact);
+      rows.push_back({t_impact, 0, y, 0, v});
+    }
+    if (t > t_impact) {
+      const auto [y, v] = after(t);
+      rows.push_back({t, 0, y, 0, v});
+    }
+  }
+  return rows;
+}
+
+json compare_rows(const json& rows, json extra = json::object()) {
+  Oracle o(load_model(model_path("ball.json")));
+  extra["op"] = "compare", extra["rows"] = rows;
+  const json a = o.answer(extra);
+  EXPECT_TRUE(a["ok"].get<bool>()) << a.dump();
+  return a;
+}
+
+bool mentions(const json& a, const std::string& words) {
+  for (const auto& d : a["differences"])
+    if (d.get<std::string>().find(words) != std::string::npos) return true;
+  return false;
+}
+
+TEST(Compare, TheClosedFormDropAgrees) {
+  const json a = compare_rows(drop_rows(0.01, 1, [](double) { return std::pair{0.0, 0.0}; }));
+  EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
+  ASSERT_EQ(a["events"].size(), 1u);
+  EXPECT_NEAR(a["events"][0]["t_candidate"].get<double>(), T, 1e-12);
+  EXPECT_EQ(a["impacts_checked"], 1u);
+}
+
+TEST(Compare, AnElasticBounceIsAResetViolation) {
+  const double v = g * T;
+  const json a = compare_rows(drop_rows(0.01, 1, [v](double t) {
+    const double s = t - T;
+    return std::pair{v * s - g * s * s / 2, v - g * s};
+  }));
+  EXPECT_EQ(a["verdict"], "differs");
+  ASSERT_FALSE(a["reset_violations"].empty()) << a.dump();
+  const json& r = a["reset_violations"][0];
+  EXPECT_NEAR(r["t"].get<double>(), T, 1e-9);
+  EXPECT_NEAR(r["expected_qd_plus"][1].get<double>(), 0, 1e-9);
+  EXPECT_NEAR(r["candidate_qd_plus"][1].get<double>(), v, 1e-9);
+  EXPECT_TRUE(a["events"][0]["missing"].get<bool>());
+  ASSERT_FALSE(a["extra_events"].empty());
+  EXPECT_TRUE(a["extra_events"][0]["bounce"].get<bool>());
+  EXPECT_TRUE(mentions(a, "plastic reset (9)"));
+}
+
+TEST(Compare, AMissedImpactIsMissingAndPenetrates) {
+  json rows = json::array();
+  for (int k = 0; k <= 100; ++k) rows.push_back({k * 0.01, 0, 1 - g * k * k * 1e-4 / 2, 0, -g * k * 0.01});
+  const json a = compare_rows(rows);
+  EXPECT_EQ(a["verdict"], "differs");
+  ASSERT_EQ(a["events"].size(), 1u);
+  EXPECT_TRUE(a["events"][0]["missing"].get<bool>());
+  EXPECT_NEAR(a["max_penetration"]["depth"].get<double>(), g / 2 - 1, 1e-12);
+  EXPECT_EQ(a["max_penetration"]["constraint"], "ground");
+  EXPECT_TRUE(a["difference"].get<std::string>().find("missing") != std::string::npos) << a["difference"];
+  EXPECT_TRUE(mentions(a, "penetrates 'ground'"));
+}
+
+TEST(Compare, APenetratingRestIsNamed) {
+  const json a = compare_rows(drop_rows(0.01, 1, [](double) { return std::pair{-0.01, 0.0}; }));
+  EXPECT_EQ(a["verdict"], "differs");
+  EXPECT_NEAR(a["max_penetration"]["depth"].get<double>(), 0.01, 1e-15);
+  EXPECT_TRUE(mentions(a, "penetrates 'ground' by 0.01")) << a["differences"].dump();
+}
+
+TEST(Compare, ALateImpactIsNamedWithItsOffset) {
+  const double late = 0.02, t1 = T + late, g1 = 2 / (t1 * t1);  // a weaker gravity lands 0.02 later
+  const json a = compare_rows(drop_rows(0.01, 1, [](double) { return std::pair{0.0, 0.0}; }, t1, g1));
+  EXPECT_EQ(a["verdict"], "differs");
+  ASSERT_EQ(a["events"].size(), 1u);
+  EXPECT_NEAR(a["events"][0]["dt"].get<double>(), late, 1e-12);
+  EXPECT_TRUE(mentions(a, "late in the candidate"));
+}
+
+TEST(Compare, ForcesThatPullAreNamed) {
+  json rows = drop_rows(0.01, 1, [](double) { return std::pair{0.0, 0.0}; });
+  for (auto& r : rows) r.push_back(r[0].get<double>() > T ? json(-1.0) : json());
+  const json a = compare_rows(rows, json{{"columns", {"t", "q_x", "q_y", "qd_x", "qd_y", "lambda_ground"}}});
+  ASSERT_FALSE(a["force_violations"].empty());
+  EXPECT_EQ(a["force_violations"][0]["kind"], "negative_normal_force");
+  EXPECT_EQ(a["force_violations"][0]["constraint"], "ground");
+}
+
+json error_of(const std::string& csv) {
+  const std::string path = ::testing::TempDir() + "rbhd_compare_bad.csv";
+  std::ofstream(path) << csv;
+  Oracle o(load_model(model_path("ball.json")));
+  const json a = compare_csv(o, path);
+  EXPECT_FALSE(a["ok"].get<bool>()) << csv;
+  return a["error"];
+}
+
+TEST(Compare, BadCandidatesGetCodedErrorsNamingRowAndColumn) {
+  json e = error_of("t,q_x,q_y,qd_x\n0,0,1,0\n0.1,0,0.9,0\n");
+  EXPECT_EQ(e["code"], "dimension_mismatch");
+  EXPECT_NE(e["message"].get<std::string>().find("no column 'qd_y'"), std::string::npos) << e;
+  e = error_of("t,q_x,q_y,qd_x,qd_y\n0,0,1,0,0\n0.2,0,0.9,0,-1\n0.1,0,0.8,0,-2\n");
+  EXPECT_EQ(e["code"], "parse_error");
+  EXPECT_NE(e["message"].get<std::string>().find("row 3 (line 4), column 't'"), std::string::npos) << e;
+  e = error_of("t,q_x,q_y,qd_x,qd_y\n0,0,1,0,0\n0.1,0,0.9,0\n");
+  EXPECT_EQ(e["code"], "dimension_mismatch");
+  EXPECT_NE(e["message"].get<std::string>().find("row 2 (line 3) has 4 fields"), std::string::npos) << e;
+  e = error_of("t,q_x,q_y,qd_x,qd_y\n0,0,1,0,0\n0.1,0,nan,0,-1\n");
+  EXPECT_EQ(e["code"], "not_a_number");
+  EXPECT_NE(e["message"].get<std::string>().find("row 2 (line 3), column 'q_y'"), std::string::npos) << e;
+  e = error_of("t,q_x,q_y,qd_x,qd_y\n0,0,-0.5,0,0\n0.1,0,-0.6,0,-1\n");
+  EXPECT_EQ(e["code"], "state_not_in_domain");
+  EXPECT_NE(e["message"].get<std::string>().find("row 1 (line 2): the first state penetrates 'ground'"), std::string::npos) << e;
+  e = error_of("t,q_x,q_y,qd_x,qd_y\n0,0,1,0,0\n");
+  EXPECT_EQ(e["code"], "dimension_mismatch");
+  e = error_of("t,q_x,q_y,qd_x,qd_y\n0,\"0,1,0,0\n");
+  EXPECT_EQ(e["code"], "parse_error");
+}
+
+TEST(CompareCsv, Rfc4180QuotedFieldsHoldCommasQuotesAndLineBreaks) {
+  std::istringstream in("a,\"b,c\",\"say \"\"hi\"\"\"\r\n1,\"two\nlines\",3\n\n4,5,6");
+  std::vector<std::size_t> lines;
+  const auto r = read_csv_records(in, "text", &lines);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0], (std::vector<std::string>{"a", "b,c", "say \"hi\""}));
+  EXPECT_EQ(r[1], (std::vector<std::string>{"1", "two\nlines", "3"}));
+  EXPECT_EQ(r[2], (std::vector<std::string>{"4", "5", "6"}));
+  EXPECT_EQ(lines, (std::vector<std::size_t>{1, 2, 5}));
+  for (const std::string s : {"plain", "L,Lt", "a \"q\"", "x\ny"}) {
+    std::istringstream back(csv_field(s) + "," + csv_field(s) + "\n");
+    EXPECT_EQ(read_csv_records(back, "field"), (std::vector<std::vector<std::string>>{{s, s}}));
+  }
+}
+
+}  // namespace
+}  // namespace rbhd::testing
