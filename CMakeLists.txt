@@ -95,12 +95,32 @@ target_compile_options(rbhd_battery PRIVATE ${RBHD_WARNINGS})
 
 # Real peers (optional, built when the Debian packages are found): drivers that run scenarios of the
 # suite in another simulator and write candidate CSVs for `rbhd compare` (README "Real peers").
-find_package(mujoco 2.2 QUIET)  # libmujoco-dev
-if(mujoco_FOUND)
+# libmujoco-dev 2.2: found by its header and library, not its CMake package, whose imported target
+# names /usr/include/libqhull_r (libqhull-dev, which it does not depend on) and fails generation.
+find_path(RBHD_MUJOCO_INCLUDE mujoco/mujoco.h)
+find_library(RBHD_MUJOCO_LIBRARY mujoco)
+if(RBHD_MUJOCO_INCLUDE AND RBHD_MUJOCO_LIBRARY)
+  file(STRINGS ${RBHD_MUJOCO_INCLUDE}/mujoco/mujoco.h mujoco_version REGEX "#define mjVERSION_HEADER")
+endif()
+if(mujoco_version MATCHES "mjVERSION_HEADER 22[0-9]")
   # ./build/rbhd_mujoco DIR/ball_drop.json --dt 0.001 > ball.csv   (DIR from `rbhd scenarios export DIR`)
   add_executable(rbhd_mujoco bench/peers/mujoco_driver.cpp)
-  target_link_libraries(rbhd_mujoco PRIVATE mujoco::mujoco nlohmann_json::nlohmann_json)
+  target_include_directories(rbhd_mujoco SYSTEM PRIVATE ${RBHD_MUJOCO_INCLUDE})
+  target_link_libraries(rbhd_mujoco PRIVATE ${RBHD_MUJOCO_LIBRARY} nlohmann_json::nlohmann_json)
   target_compile_options(rbhd_mujoco PRIVATE ${RBHD_WARNINGS})
+endif()
+
+# libsiconos-kernel-dev + libsiconos-numerics-dev 4.4: the polyhedral frictionless scenes in Siconos,
+# event-driven (LsodarOSI) and time-stepping (MoreauJeanOSI).
+find_path(RBHD_SICONOS_INCLUDE siconos/kernel/SiconosKernel.hpp)
+find_library(RBHD_SICONOS_KERNEL siconos_kernel)
+find_library(RBHD_SICONOS_NUMERICS siconos_numerics)
+if(RBHD_SICONOS_INCLUDE AND RBHD_SICONOS_KERNEL AND RBHD_SICONOS_NUMERICS)
+  # ./build/rbhd_siconos DIR/ball_drop.json --method event|moreau --h 1e-3 > ball.csv
+  add_executable(rbhd_siconos bench/peers/siconos_driver.cpp)
+  target_include_directories(rbhd_siconos SYSTEM PRIVATE ${RBHD_SICONOS_INCLUDE}/siconos ${RBHD_SICONOS_INCLUDE}/siconos/kernel
+                             ${RBHD_SICONOS_INCLUDE}/siconos/numerics)
+  target_link_libraries(rbhd_siconos PRIVATE rbhd_io ${RBHD_SICONOS_KERNEL} ${RBHD_SICONOS_NUMERICS})
 endif()
 
 # The chapter walkthrough (README's main command).

@@ -2,6 +2,7 @@
 """Generates the reference scenario suite, scenarios/NAME.json (README "Reference scenarios").
 
     python3 tools/make_scenarios.py ./build/rbhd [NAME...]
+    python3 tools/make_scenarios.py --table        # the README table, from scenarios/*.json
 
 Each scenario is an execution of a model of examples/models from an initial mode and state under a
 constant input, to a horizon. Its reference answer is rbhd's execution in mp100 (cpp_bin_float_100)
@@ -87,9 +88,14 @@ def pendulum_elliptic(th0, d, l=1):
     return lambda: {("events", 0, "t"): t}
 
 
-def ball_corner(h, vx, vz):
-    # falls to the floor, then slides: each tangential row of the pyramid decays at mu g; x hits wallx? no: moves away.
-    return lambda: {("events", 0, "t"): mp.sqrt(2 * h / G)}
+def ball_corner(vx, vz, mu, z0):
+    # the wall z = 0 first, at t = z0/|vz|: the pyramid's two rows each take μ P_n (the ball slides along
+    # the wall in both), P_n = |vz|: qd⁺ = (vx + μ|vz|, vy + μ|vz|, 0) with vy = −g t.
+    def f():
+        t = z0 / abs(vz)
+        return {("events", 0, "t"): t, ("events", 0, "qd_plus", 0): vx + mu * abs(vz),
+                ("events", 0, "qd_plus", 1): -G * t + mu * abs(vz), ("events", 0, "qd_plus", 2): 0}
+    return f
 
 
 # ---- the scenarios ----
@@ -105,8 +111,11 @@ def scenario(name, model, mode, q, qd, until, hard, u=None, closed=None, closed_
 
 
 scenario("chapter_gravity", "chapter", [], ["0", "0"], ["1", "0"], "4",
-         "the chapter's execution under gravity u = (0, −10): impacts into the walls, sliding into the corner {1,2}, rest there",
-         u=["0", "-10"], closed_text="proofs/simulate_chapter.md §A (the golden execution)")
+         "the chapter's execution under gravity u = (0, −10): an impact on wall 3, the corner of 2 and 3 lifting off 3 into {2}, the return onto 3",
+         u=["0", "-10"], closed=lambda: {("events", 0, "t"): mp.sqrt(5) / 5, ("events", 1, "t"): 1, ("events", 1, "qd_plus", 0): mp.mpf(1) / 5,
+                                        ("events", 1, "qd_plus", 1): mp.mpf(2) / 5, ("events", 2, "t"): mp.mpf(11) / 10,
+                                        ("events", 2, "qd_plus", 0): mp.mpf(-1) / 5},
+         closed_text="closed form (proofs/simulate_chapter.md §A): t = √5/5, 1 (qd⁺ = (1/5, 2/5)), 11/10 (qd⁺ = (−1/5, 0))")
 scenario("chapter_chain", "chapter", [], ["0", "0"], ["1/2", "-2"], "5",
          "an instantaneous chain: an impact into {3} and, at the same instant, liftoff to {} (j = 1, 2), then wall 1 and the corner",
          u=["0", "1"], closed=chapter_chain(), closed_text="closed form: t = 2 − √2, 4 − √2, 4")
@@ -171,13 +180,15 @@ scenario("vgroove_simultaneous", "vgroove", [], ["0", "1"], ["0", "0"], "1",
          "a point dropped onto the vertex of a V-groove: two frictional walls hit at once, the corner's cone",
          closed=lambda: {("events", 0, "t"): mp.sqrt(2 / G)}, closed_text="closed form: t = √(2h/g)")
 scenario("ball_corner_3d", "ball_corner_3d", [], ["1/2", "1", "1/2"], ["-1", "0", "-2"], "1.5",
-         "3-D: a ball falls into a corner of a floor and two walls, friction pyramids on all three; it slides into the walls",
-         closed=ball_corner(1, -1, -2), closed_text="closed form (first impact): t = √(2h/g)")
+         "3-D: a ball thrown into the corner of a floor and two walls, friction pyramids on all three: a sliding impact on a wall, then the floor while touching it",
+         closed=ball_corner(-1, -2, mp.mpf(3) / 10, mp.mpf(1) / 2),
+         closed_text="closed form (first impact, the wall z = 0): t = z₀/|v_z|, qd⁺ = (v_x + μ|v_z|, v_y + μ|v_z|, 0)")
 scenario("block_slide_3d", "block_3d", ["floor"], ["0", "0", "0"], ["2", "0", "-1"], "1",
          "3-D: a block slides to rest under a friction pyramid: each tangential row sticks on its own (two slip_to_stick events)",
          closed=block3d(2, -1, mp.mpf(2) / 5), closed_text="closed form: t = |v_z|/(μg), |v_x|/(μg)")
-scenario("cube_edge_3d", "cube_edge_3d", [], ["0", "1/2", "0", "7/10"], ["1", "0", "1/2", "0"], "2",
-         "3-D: a cube falls onto an edge while sliding along it, pivots onto a face, and slides to rest under friction pyramids")
+scenario("cube_edge_3d", "cube_edge_3d", [], ["0", "1/2", "0", "7/10"], ["1", "0", "1/2", "0"], "3/5",
+         "3-D: a cube falls onto an edge while sliding along it, pivots onto a face, and slides to rest under friction pyramids",
+         scalar="mp50", tol="1e-30")
 
 
 def run(rbhd, s, scalar, tol):
@@ -217,7 +228,25 @@ def get(r, path):
     return mp.mpf(r)
 
 
+def table():
+    """The README table of the suite, from the stored scenario files."""
+    print("| scenario | model | answer | events | reference | cross-check | what makes it hard |")
+    print("|---|---|---|---|---|---|---|")
+    for s in S:
+        with open(os.path.join(ROOT, "scenarios", s["name"] + ".json")) as f:
+            x = json.load(f)
+        a, c = x["answer"], x["cross_check"]
+        digits = f" ({c['agrees_to_digits']} digits)" if "agrees_to_digits" in c else ""
+        extra = f", t∞ ∈ [{a['accumulation']['lower'][:12]}, {a['accumulation']['upper'][:12]}]" if "accumulation" in a else ""
+        extra += f", admissible {a['admissible']}" if "admissible" in a else ""
+        cells = [f"`{x['name']}`", x["model"], a["status"] + extra, str(len(a["events"])), x["computed_with"].replace("rbhd simulate ", ""),
+                 c["method"] + digits + (" (exactly)" if "agrees" in c else ""), x["hard"]]
+        print("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
+
+
 def main():
+    if sys.argv[1:] == ["--table"]:
+        return table()
     rbhd = sys.argv[1]
     only = set(sys.argv[2:])
     os.makedirs(os.path.join(ROOT, "scenarios"), exist_ok=True)
@@ -225,9 +254,11 @@ def main():
         if only and s["name"] not in only:
             continue
         a = answer(run(rbhd, s, s["scalar"], s["tol"]))
+        if a["status"] in ("step_failure", "instantaneous_cycle"):
+            raise SystemExit(f"{s['name']}: the {s['scalar']} execution stops with {a['status']}: no reference answer")
         cross = {"method": s["closed_text"] or f"none (no closed form; the {s['scalar']} execution alone)"}
         if s["closed"]:
-            worst = mp.inf
+            worst, numeric = mp.inf, False
             for path, value in s["closed"]().items():
                 if isinstance(value, (str, list)):
                     got = a
@@ -237,12 +268,15 @@ def main():
                         raise SystemExit(f"{s['name']}: {path} is {got}, the closed form says {value}")
                     worst = min(worst, mp.mpf(40))
                     continue
-                got = get(a, path)
+                got, numeric = get(a, path), True
                 err = abs(got - value) / max(abs(value), mp.mpf(1))
                 worst = min(worst, -mp.log10(err) if err > 0 else mp.mpf(40))
             if worst < 25:
                 raise SystemExit(f"{s['name']}: the mp100 answer agrees with the closed form to {mp.nstr(worst, 3)} digits only")
-            cross["agrees_to_digits"] = min(int(worst), DIGITS)  # the answer is stored to DIGITS digits
+            if numeric:
+                cross["agrees_to_digits"] = min(int(worst), DIGITS)  # the answer is stored to DIGITS digits
+            else:
+                cross["agrees"] = "exactly (status and admissible set)"
         out = {"name": s["name"], "version": VERSION, "model": s["model"] + ".json", "params": s["params"], "mode": s["mode"],
                "q": s["q"], "qd": s["qd"], "u": s["u"], "until": s["until"], "hard": s["hard"], "computed_with": f"rbhd simulate --scalar {s['scalar']} --tol {s['tol']}",
                "cross_check": cross, "double_tolerance": s["double_tol"], "check_events": s["check_events"], "answer": a}

@@ -4,10 +4,12 @@
 // compares it with its stored answer (mp100) at the scenario's double tolerance.
 #include "rbhd/io/oracle.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 

@@ -4,6 +4,8 @@
 #include "rbhd/hybrid/flow.hpp"
 #include "rbhd/hybrid/guard.hpp"
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>

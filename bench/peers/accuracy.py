@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""The README table "accuracy against time": scenarios of the reference suite run in MuJoCo (rbhd_mujoco)
+at several settings and in rbhd (double), each compared with `rbhd compare`.
+
+    python3 bench/peers/accuracy.py ./build [SCENARIO...]
+
+For each scenario and setting: wall time of the run, events matched / missing / extra, the largest
+|dt| of a matched event, the largest penetration, and the largest relative state error up to the first
+missing or extra event. rbhd's own row is `rbhd simulate` (double, default tolerance) written as CSV.
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+BUILD = sys.argv[1]
+RBHD = os.path.join(BUILD, "rbhd")
+MUJOCO = os.path.join(BUILD, "rbhd_mujoco")
+SCENES = sys.argv[2:] or ["ball_drop", "ball_throw", "bar_drop_flat", "bar_drop_tilted", "disk_slide_to_roll", "box_tumble",
+                          "rocking_block_zeno", "pendulum_wall"]
+SETTINGS = [("MuJoCo dt 1e-2", ["--dt", "0.01"]), ("MuJoCo dt 1e-3", ["--dt", "0.001"]), ("MuJoCo dt 1e-4", ["--dt", "0.0001"]),
+            ("MuJoCo dt 1e-3 RK4", ["--dt", "0.001", "--integrator", "RK4"]),
+            ("MuJoCo dt 1e-3 solref 0.002", ["--dt", "0.001", "--solref", "0.002,1"])]
+
+
+def compare(model, csv, gap_tol):
+    p = subprocess.run([RBHD, "compare", model, csv, "--json", "--gap-tol", str(gap_tol)], capture_output=True, text=True)
+    a = json.loads(p.stdout)
+    if not a.get("ok"):
+        return None, a["error"]["message"]
+    return a, None
+
+
+def row(name, setting, seconds, a, err):
+    if a is None:
+        return f"| {name} | {setting} | {seconds:.3f} | error: {err[:60]} | | | | |"
+    ev = a["events"]
+    matched = [e for e in ev if not e["missing"]]
+    dt = max((abs(e["dt"]) for e in matched), default=0)
+    return (f"| {name} | {setting} | {seconds:.3f} | {len(matched)}/{len(ev)} | {len(ev) - len(matched)} | {len(a['extra_events'])} | "
+            f"{dt:.2e} | {a['max_penetration']['depth']:.1e} | {a['max_state_error']['before_first_difference']['relative']:.1e} |")
+
+
+def main():
+    out = tempfile.mkdtemp(prefix="rbhd_peers_")
+    subprocess.run([RBHD, "scenarios", "export", out], check=True, capture_output=True)
+    print("| scenario | simulator | wall s | events matched | missing | extra | max abs dt | max penetration | state error to 1st difference |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name in SCENES:
+        path = os.path.join(out, name + ".json")
+        s = json.load(open(path))
+        model = os.path.join(out, "models", s["model"])
+        # rbhd itself, double at its default tolerance
+        csv = os.path.join(out, name + "_rbhd.csv")
+        cmd = [RBHD, "simulate", model, "--mode", ",".join(s["mode"]) or "{}", "--q", ",".join(s["q"]), "--qd", ",".join(s["qd"]),
+               "--until", s["until"], "--csv", csv, "--zeno", "continue"]
+        if s["u"]:
+            cmd += ["--u", ",".join(s["u"])]
+        for k, v in s["params"].items():
+            cmd += ["--param", f"{k}={v}"]
+        t0 = time.perf_counter()
+        subprocess.run(cmd, capture_output=True)
+        a, err = compare(model, csv, 1e-6)
+        print(row(name, "rbhd double", time.perf_counter() - t0, a, err))
+        for setting, args in SETTINGS:
+            csv = os.path.join(out, name + "_mujoco.csv")
+            t0 = time.perf_counter()
+            with open(csv, "w") as f:
+                p = subprocess.run([MUJOCO, path] + args, stdout=f, stderr=subprocess.PIPE, text=True)
+            seconds = time.perf_counter() - t0
+            if p.returncode != 0:
+                print(f"| {name} | {setting} | — | not expressible: {p.stderr.strip()[:60]} | | | | |")
+                break
+            a, err = compare(model, csv, 2e-3)
+            print(row(name, setting, seconds, a, err))
+        sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
