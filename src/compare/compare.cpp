@@ -158,10 +158,9 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
   // The plastic reset (9) at each candidate impact, from its own velocity just before it.
   for (const auto& e : r.candidate_events) {
     std::optional<std::size_t> impacting;
-    for (auto k : K.normals().minus(e.from).indices()) {
-      const bool joins = e.to.contains(k), flips = e.bounce && rows.vel[e.row - 1][static_cast<Eigen::Index>(k)] < -r.vel_tol &&
-                                                   rows.vel[e.row][static_cast<Eigen::Index>(k)] > r.vel_tol;
-      if (joins || flips) { impacting = k; break; }
+    for (auto k : (e.touched & K.normals()).minus(e.from).indices()) {
+      impacting = k;
+      break;
     }
     if (!impacting) continue;
     const auto kc = static_cast<Eigen::Index>(*impacting);

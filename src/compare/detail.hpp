@@ -39,7 +39,8 @@ Mode contact_set(const ConstraintSet& K, const Vec<double>& gap, const Vec<doubl
 /// The candidate's events, dated (rbhd/compare/compare.hpp).
 std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const CandidateTrajectory& c, const Rows& r, double gap_tol, double vel_tol);
 
-/// The reference's events, one per instant (a chain at one t is one event).
+/// The reference's events, one per instant (a chain at one t is one event, from its first mode to its
+/// last; the candidate's events at one instant are merged the same way).
 std::vector<MatchedEvent> reference_events(const Simulation<double>& run);
 
 /// Aligns the two event lists in order (a match needs equal from and to; each costs |dt| / span, each

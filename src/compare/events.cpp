@@ -61,7 +61,7 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
       for (auto n : K.normals().minus(to).indices()) {
         const double va = idx(r.vel[k - 1], n), vb = idx(r.vel[k], n), ga = idx(r.gap[k - 1], n);
         if (va < -vel_tol && vb > vel_tol && ga + va * (c.t[k] - c.t[k - 1]) <= gap_tol) {
-          events.push_back({c.t[k - 1] + std::max(0.0, ga) / -va, k, from, to, true});
+          events.push_back({c.t[k - 1] + std::max(0.0, ga) / -va, k, from, to, true, to.with(n)});
           previous = k;
           break;
         }
@@ -91,7 +91,9 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
       const double v0 = std::abs(idx(r.vel[k], j)), v1 = std::abs(idx(r.vel[k + 1], j));
       if (v1 > v0) t = std::clamp(c.t[k] - v0 * (c.t[k + 1] - c.t[k]) / (v1 - v0), c.t[previous], c.t[k]);
     }
-    events.push_back({t.value_or(c.t[k]), k, from, to, false});
+    const double te = t.value_or(c.t[k]);
+    if (!events.empty() && events.back().t == te && !events.back().bounce) events.back().to = to, events.back().touched = events.back().touched | to;  // a chain
+    else events.push_back({te, k, from, to, false, to});
     previous = k;
   }
   return events;
@@ -106,8 +108,7 @@ std::vector<MatchedEvent> reference_events(const Simulation<double>& run) {
     }
     r.push_back({e.t, std::nullopt, e.from, e.to, to_string(e.cause), e.constraint});
   }
-  std::erase_if(r, [](const MatchedEvent& e) { return e.from == e.to; });
-  return r;
+  return r;  // an impact and a liftoff at one instant (a touch) is an event from a mode to itself
 }
 
 std::vector<CandidateEvent> align(std::vector<MatchedEvent>& ref, const std::vector<CandidateEvent>& cand, double span) {

@@ -48,9 +48,10 @@ struct MatchedEvent {
 
 struct CandidateEvent {
   double t = 0;
-  std::size_t row = 0;  ///< the row where the candidate is in `to`
+  std::size_t row = 0;  ///< the first row after the event (of a chain at one instant, its first step)
   Mode from, to;
   bool bounce = false;  ///< an impact that left the contact set unchanged
+  Mode touched;         ///< every constraint that joined at this instant (a bounce's normal too)
 };
 
 struct ResetCheck {
