@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,6 +21,12 @@ const std::vector<std::pair<std::string_view, std::string_view>>& embedded_files
 namespace {
 
 using json = nlohmann::json;
+
+std::string sci(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1e", x);
+  return b;
+}
 
 std::vector<json> scenarios() {
   std::vector<json> r;
@@ -80,7 +87,7 @@ std::string check(const json& s, double& worst) {
     if (a["accumulation"].is_null() || num(a["accumulation"]["upper"]) < lo * (1 - tol) || num(a["accumulation"]["lower"]) > hi * (1 + tol))
       return "the accumulation bracket does not meet the answer's [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   }
-  if (worst > tol) return "largest error " + std::to_string(worst) + " > " + s["double_tolerance"].get<std::string>();
+  if (worst > tol) return "largest error " + sci(worst) + " > " + s["double_tolerance"].get<std::string>();
   return "";
 }
 
@@ -136,7 +143,7 @@ int run_scenarios(const std::string& action, const std::vector<std::string>& arg
         why = e.what();
       }
       failed += !why.empty();
-      std::cout << (why.empty() ? "ok    " : "FAIL  ") << name << ": " << (why.empty() ? "largest relative error " + std::to_string(worst) : why) << "\n";
+      std::cout << (why.empty() ? "ok    " : "FAIL  ") << name << ": " << (why.empty() ? "largest relative error " + sci(worst) : why) << "\n";
     }
     std::cout << run - failed << " of " << run << " scenarios reproduced in double\n";
     return failed == 0 && run > 0 ? 0 : 1;

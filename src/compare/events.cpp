@@ -12,7 +12,8 @@ Mode contact_set(const ConstraintSet& K, const Vec<double>& gap, const Vec<doubl
   Mode I;
   for (std::size_t k = 0; k < K.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
-    if (K.is_normal(k) && gap[i] <= gap_tol && std::abs(vel[i]) <= vel_tol) I = I.with(k);
+    // touching at rest, or pushed back out of a penetration (a soft contact's recovery)
+    if (K.is_normal(k) && gap[i] <= gap_tol && (std::abs(vel[i]) <= vel_tol || (gap[i] < 0 && vel[i] > 0))) I = I.with(k);
   }
   for (std::size_t k = 0; k < K.size(); ++k)
     if (!K.is_normal(k) && I.contains(K.alpha(k)) && std::abs(vel[static_cast<Eigen::Index>(k)]) <= vel_tol) I = I.with(k);

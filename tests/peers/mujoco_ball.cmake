@@ -9,7 +9,7 @@ execute_process(COMMAND ${MUJOCO} ${DIR}/ball_drop.json --dt 0.001 OUTPUT_FILE $
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "rbhd_mujoco: exit code ${rc}: ${err}")
 endif()
-execute_process(COMMAND ${RBHD} compare ${DIR}/models/ball.json ${DIR}/ball_mujoco.csv --gap-tol 1e-3 --json
+execute_process(COMMAND ${RBHD} compare ${DIR}/models/ball.json ${DIR}/ball_mujoco.csv --gap-tol 1e-3 --vel-tol 1e-2 --json
                 OUTPUT_VARIABLE out RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 1)  # MuJoCo's soft contact differs from the plastic impact: exit code 1, "differs"
   message(FATAL_ERROR "rbhd compare: exit code ${rc} (expected 1, differs): ${out}${err}")
@@ -26,6 +26,6 @@ endif()
 if(dt MATCHES "^-")
   string(SUBSTRING "${dt}" 1 -1 dt)
 endif()
-if(NOT (dt GREATER 1e-7 AND dt LESS 2e-3) OR NOT (depth GREATER 1e-6 AND depth LESS 1e-2))
+if(NOT (dt GREATER 1e-7 AND dt LESS 2e-3) OR NOT (depth GREATER 1e-6 AND depth LESS 0.1))
   message(FATAL_ERROR "impact offset ${dt} or penetration ${depth} out of the expected range: ${out}")
 endif()

@@ -3,7 +3,8 @@
 // penetration, energy, the plastic reset (9) at the candidate's own impacts, and its contact forces.
 //
 // The candidate's contact set at a row (its "mode"): the normals k with a_k(q) ≤ gap_tol and
-// |A_k qd| ≤ vel_tol, with their tangential rows i when |A_i qd| ≤ vel_tol. Its events are the rows
+// |A_k qd| ≤ vel_tol — or a_k(q) < 0 and A_k qd > 0, pushed back out of a penetration (a soft
+// contact's recovery) — with their tangential rows i when |A_i qd| ≤ vel_tol. Its events are the rows
 // where that set changes; an impact (a normal joins) is dated where the gap reached 0 (linear
 // interpolation between the rows around it), and a bounce (the normal velocity turns from
 // approaching to separating within the band, the set unchanged) is an event from the set to itself.
