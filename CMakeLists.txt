@@ -117,10 +117,12 @@ find_library(RBHD_SICONOS_KERNEL siconos_kernel)
 find_library(RBHD_SICONOS_NUMERICS siconos_numerics)
 if(RBHD_SICONOS_INCLUDE AND RBHD_SICONOS_KERNEL AND RBHD_SICONOS_NUMERICS)
   # ./build/rbhd_siconos DIR/ball_drop.json --method event|moreau --h 1e-3 > ball.csv
-  add_executable(rbhd_siconos bench/peers/siconos_driver.cpp)
+  add_executable(rbhd_siconos bench/peers/siconos_driver.cpp bench/peers/linear_scene.cpp)
+  # Siconos 4.4's Boost.uBLAS storage calls std::allocator::construct, removed in C++20: its TU is C++17.
+  set_source_files_properties(bench/peers/siconos_driver.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
   target_include_directories(rbhd_siconos SYSTEM PRIVATE ${RBHD_SICONOS_INCLUDE}/siconos ${RBHD_SICONOS_INCLUDE}/siconos/kernel
                              ${RBHD_SICONOS_INCLUDE}/siconos/numerics)
-  target_link_libraries(rbhd_siconos PRIVATE rbhd_io ${RBHD_SICONOS_KERNEL} ${RBHD_SICONOS_NUMERICS})
+  target_link_libraries(rbhd_siconos PRIVATE rbhd_io nlohmann_json::nlohmann_json ${RBHD_SICONOS_KERNEL} ${RBHD_SICONOS_NUMERICS})
 endif()
 
 # The chapter walkthrough (README's main command).

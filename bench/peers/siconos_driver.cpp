@@ -8,33 +8,21 @@
 // per constraint, Newton impact law with e = 0 (plastic). Event-driven: EventDriven with LsodarOSI,
 // an impact LCP and an acceleration LCP, a row at each time step h and after each event; time-
 // stepping: TimeStepping with MoreauJeanOSI(θ) and an LCP at the velocity level.
-#include "rbhd/io/model_file.hpp"
-#include "rbhd/model/polyhedral.hpp"
+#include "linear_scene.hpp"
 
-#include <siconos/kernel/SiconosKernel.hpp>
-
-#include <nlohmann/json.hpp>
+#include <SiconosKernel.hpp>
 
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <map>
+#include <stdexcept>
 #include <string>
-
-using json = nlohmann::json;
 
 namespace {
 
 [[noreturn]] void fail(const std::string& what) {
   std::cerr << "rbhd_siconos: " << what << "\n";
   std::exit(2);
-}
-
-double value(const std::string& s) {
-  const auto slash = s.find('/');
-  return slash == std::string::npos ? std::stod(s) : std::stod(s.substr(0, slash)) / std::stod(s.substr(slash + 1));
 }
 
 void row(double t, const SiconosVector& q, const SiconosVector& v) {
@@ -57,48 +45,38 @@ int main(int argc, char** argv) {
     else if (a == "--theta") theta = std::stod(v);
     else fail("unknown option " + a);
   }
-  const std::filesystem::path path(argv[1]);
-  std::ifstream in(path);
-  if (!in) fail("cannot read " + path.string());
-  const json s = json::parse(in);
-  std::map<std::string, std::string> params;
-  for (const auto& [k, v] : s["params"].items()) params[k] = v.get<std::string>();
-  const rbhd::ModelSpec spec = rbhd::load_model((path.parent_path() / "models" / s["model"].get<std::string>()).string(), params);
-  if (!spec.polyhedral() || !spec.K.tangentials().empty())
-    fail("Siconos is driven here for polyhedral frictionless models only (ball, chapter), not '" + spec.name + "'");
-  const auto m = rbhd::polyhedral_model<double>(spec);
-  const unsigned n = static_cast<unsigned>(spec.n());
-  rbhd::Vec<double> u = rbhd::Vec<double>::Zero(spec.p());
-  for (std::size_t i = 0; i < s["u"].size(); ++i) u[static_cast<Eigen::Index>(i)] = value(s["u"][i].get<std::string>());
-  const rbhd::Vec<double> zero = rbhd::Vec<double>::Zero(n);
-  const rbhd::Vec<double> f = m.applied_force(0.0, zero, zero, u) - m.potential_force(zero);
-  const rbhd::Mat<double> M = m.mass(zero);
-
+  rbhd_peers::LinearScene sc;
+  try {
+    sc = rbhd_peers::read_linear_scene(argv[1]);
+  } catch (const std::exception& e) {
+    fail(e.what());
+  }
+  const unsigned n = static_cast<unsigned>(sc.q0.size());
   SP::SiconosVector q0(new SiconosVector(n)), v0(new SiconosVector(n)), fext(new SiconosVector(n));
   SP::SimpleMatrix mass(new SimpleMatrix(n, n));
   for (unsigned i = 0; i < n; ++i) {
-    (*q0)(i) = value(s["q"][i].get<std::string>());
-    (*v0)(i) = value(s["qd"][i].get<std::string>());
-    (*fext)(i) = f[i];
-    for (unsigned j = 0; j < n; ++j) (*mass)(i, j) = M(i, j);
+    (*q0)(i) = sc.q0[i];
+    (*v0)(i) = sc.v0[i];
+    (*fext)(i) = sc.f[i];
+    for (unsigned j = 0; j < n; ++j) (*mass)(i, j) = sc.M[i][j];
   }
   SP::LagrangianLinearTIDS body(new LagrangianLinearTIDS(q0, v0, mass));
   body->setFExtPtr(fext);
-  const double t0 = 0, T = value(s["until"].get<std::string>());
+  const double t0 = 0, T = sc.until;
   SP::NonSmoothDynamicalSystem nsds(new NonSmoothDynamicalSystem(t0, T));
   nsds->insertDynamicalSystem(body);
-  for (std::size_t k = 0; k < spec.K.size(); ++k) {
+  for (std::size_t k = 0; k < sc.C.size(); ++k) {
     SP::SimpleMatrix C(new SimpleMatrix(1, n));
     SP::SiconosVector e(new SiconosVector(1));
-    for (unsigned j = 0; j < n; ++j) (*C)(0, j) = m.gap_matrix()(static_cast<Eigen::Index>(k), j);
-    (*e)(0) = m.gap_offsets()[static_cast<Eigen::Index>(k)];
+    for (unsigned j = 0; j < n; ++j) (*C)(0, j) = sc.C[k][j];
+    (*e)(0) = sc.d[k];
     SP::Interaction inter(new Interaction(SP::NonSmoothLaw(new NewtonImpactNSL(0.0)), SP::Relation(new LagrangianLinearTIR(C, e))));
     nsds->link(inter, body);
   }
   SP::TimeDiscretisation td(new TimeDiscretisation(t0, h));
   std::printf("t");
-  for (const auto& c : spec.coordinates) std::printf(",q_%s", c.c_str());
-  for (const auto& c : spec.coordinates) std::printf(",qd_%s", c.c_str());
+  for (const auto& c : sc.coordinates) std::printf(",q_%s", c.c_str());
+  for (const auto& c : sc.coordinates) std::printf(",qd_%s", c.c_str());
   std::printf("\n");
   row(t0, *body->q(), *body->velocity());
   if (method == "moreau") {
