@@ -18,15 +18,21 @@ import time
 BUILD = sys.argv[1]
 RBHD = os.path.join(BUILD, "rbhd")
 MUJOCO = os.path.join(BUILD, "rbhd_mujoco")
-SCENES = sys.argv[2:] or ["ball_drop", "ball_throw", "bar_drop_flat", "bar_drop_tilted", "disk_slide_to_roll", "box_tumble",
-                          "rocking_block_zeno", "pendulum_wall"]
-SETTINGS = [("MuJoCo dt 1e-2", ["--dt", "0.01"]), ("MuJoCo dt 1e-3", ["--dt", "0.001"]), ("MuJoCo dt 1e-4", ["--dt", "0.0001"]),
+SICONOS = os.path.join(BUILD, "rbhd_siconos")
+SCENES = sys.argv[2:] or ["ball_drop", "ball_throw", "chapter_chain", "chapter_gravity", "bar_drop_flat", "bar_drop_tilted",
+                          "disk_slide_to_roll", "box_tumble", "rocking_block_zeno", "pendulum_wall"]
+SETTINGS = [("Siconos event-driven h 1e-3", "siconos", ["--method", "event", "--h", "0.001"]),
+            ("Siconos Moreau-Jean h 1e-3", "siconos", ["--method", "moreau", "--h", "0.001"]),
+            ("Siconos Moreau-Jean h 1e-4", "siconos", ["--method", "moreau", "--h", "0.0001"]),
+            ("MuJoCo dt 1e-2", ["--dt", "0.01"]), ("MuJoCo dt 1e-3", ["--dt", "0.001"]), ("MuJoCo dt 1e-4", ["--dt", "0.0001"]),
             ("MuJoCo dt 1e-3 RK4", ["--dt", "0.001", "--integrator", "RK4"]),
-            ("MuJoCo dt 1e-3 solref 0.002", ["--dt", "0.001", "--solref", "0.002,1"])]
+            ("MuJoCo dt 1e-4 solref 0.002", ["--dt", "0.0001", "--solref", "0.002,1"])]
+SETTINGS = [(s[0], s[1], s[2]) if len(s) == 3 else (s[0], "mujoco", s[1]) for s in SETTINGS]
 
 
-def compare(model, csv, gap_tol):
-    p = subprocess.run([RBHD, "compare", model, csv, "--json", "--gap-tol", str(gap_tol)], capture_output=True, text=True)
+def compare(model, csv, u, gap_tol, vel_tol=0):
+    p = subprocess.run([RBHD, "compare", model, csv, "--json", "--gap-tol", str(gap_tol)] + (["--vel-tol", str(vel_tol)] if vel_tol else []) +
+                       (["--u", ",".join(u)] if u else []), capture_output=True, text=True)
     a = json.loads(p.stdout)
     if not a.get("ok"):
         return None, a["error"]["message"]
@@ -62,18 +68,18 @@ def main():
             cmd += ["--param", f"{k}={v}"]
         t0 = time.perf_counter()
         subprocess.run(cmd, capture_output=True)
-        a, err = compare(model, csv, 1e-6)
+        a, err = compare(model, csv, s["u"], 1e-6)
         print(row(name, "rbhd double", time.perf_counter() - t0, a, err))
-        for setting, args in SETTINGS:
-            csv = os.path.join(out, name + "_mujoco.csv")
+        for setting, peer, args in SETTINGS:
+            csv = os.path.join(out, name + "_" + peer + ".csv")
             t0 = time.perf_counter()
             with open(csv, "w") as f:
-                p = subprocess.run([MUJOCO, path] + args, stdout=f, stderr=subprocess.PIPE, text=True)
+                p = subprocess.run([MUJOCO if peer == "mujoco" else SICONOS, path] + args, stdout=f, stderr=subprocess.PIPE, text=True)
             seconds = time.perf_counter() - t0
             if p.returncode != 0:
-                print(f"| {name} | {setting} | — | not expressible: {p.stderr.strip()[:60]} | | | | |")
-                break
-            a, err = compare(model, csv, 2e-3)
+                continue  # a scene this peer cannot express
+            # soft contacts (MuJoCo) rest in a penetration and settle slowly: their tolerances are wider
+            a, err = compare(model, csv, s["u"], 2e-3 if peer == "mujoco" else 1e-6, 1e-2 if peer == "mujoco" else 1e-6)
             print(row(name, setting, seconds, a, err))
         sys.stdout.flush()
 

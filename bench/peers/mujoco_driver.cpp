@@ -53,6 +53,10 @@ struct Options {
   std::string solref = "0.02 1", solimp = "0.9 0.95 0.001 0.5 2", integrator = "Euler", mjcf;
 };
 
+/// The principal inertias of a body turning about y only: J about every axis (the joints lock x and
+/// z; equal values meet MuJoCo's triangle inequality A + B ≥ C).
+std::string inertia(double J) { return num(J) + " " + num(J) + " " + num(J); }
+
 /// The <worldbody> of a scene; p holds the model's parameters (after the scenario's overrides).
 std::string scene(const std::string& model, std::map<std::string, double> p, const Options& o) {
   const auto P = [&](const char* k) {
@@ -73,20 +77,19 @@ std::string scene(const std::string& model, std::map<std::string, double> p, con
   }
   if (model == "bar") {  // a capsule of tiny radius between the endpoints (x ± l cos θ, y ± l sin θ)
     const double r = 0.005, l = P("l"), m = P("m");
-    return floor + "<body pos=\"0 0 " + num(r) + "\">" + planar + hinge + "<inertial pos=\"0 0 0\" mass=\"" + num(m) + "\" diaginertia=\"1e-6 " +
-           num(m * l * l / 3) + " 1e-6\"/><geom type=\"capsule\" fromto=\"" + num(-l) + " 0 0 " + num(l) + " 0 0\" size=\"" + num(r) + "\"" +
+    return floor + "<body pos=\"0 0 " + num(r) + "\">" + planar + hinge + "<inertial pos=\"0 0 0\" mass=\"" + num(m) + "\" diaginertia=\"" + inertia(m * l * l / 3) + "\"/><geom type=\"capsule\" fromto=\"" + num(-l) + " 0 0 " + num(l) + " 0 0\" size=\"" + num(r) + "\"" +
            friction(0) + contact + "/></body>\n";
   }
   if (model == "box" || model == "rocking_block") {  // half-width w, half-height h, and a depth of 0.1 along y
     const double w = P("w"), h = P("h"), m = P("m");
-    return floor + "<body pos=\"0 0 0\">" + planar + hinge + "<inertial pos=\"0 0 0\" mass=\"" + num(m) + "\" diaginertia=\"1e-3 " +
-           num(m * (w * w + h * h) / 3) + " 1e-3\"/><geom type=\"box\" size=\"" + num(w) + " 0.05 " + num(h) + "\"" + friction(P("mu")) +
+    return floor + "<body pos=\"0 0 0\">" + planar + hinge + "<inertial pos=\"0 0 0\" mass=\"" + num(m) + "\" diaginertia=\"" +
+           inertia(m * (w * w + h * h) / 3) + "\"/><geom type=\"box\" size=\"" + num(w) + " 0.05 " + num(h) + "\"" + friction(P("mu")) +
            contact + "/></body>\n";
   }
   if (model == "disk") {  // a cylinder of radius r with its axis along y
     const double r = P("r"), m = P("m");
-    return floor + "<body pos=\"0 0 0\">" + planar + hinge + "<inertial pos=\"0 0 0\" mass=\"" + num(m) + "\" diaginertia=\"1e-3 " +
-           num(m * r * r / 2) + " 1e-3\"/><geom type=\"cylinder\" fromto=\"0 -0.05 0 0 0.05 0\" size=\"" + num(r) + "\"" + friction(P("mu")) +
+    return floor + "<body pos=\"0 0 0\">" + planar + hinge + "<inertial pos=\"0 0 0\" mass=\"" + num(m) + "\" diaginertia=\"" +
+           inertia(m * r * r / 2) + "\"/><geom type=\"cylinder\" fromto=\"0 -0.05 0 0 0.05 0\" size=\"" + num(r) + "\"" + friction(P("mu")) +
            contact + "/></body>\n";
   }
   if (model == "pendulum_wall") {  // a point mass on a massless rod; the wall x = d faces −x
