@@ -103,7 +103,7 @@ def ball_corner(vx, vz, mu, z0):
 S = []
 
 
-def scenario(name, model, mode, q, qd, until, hard, u=None, closed=None, closed_text=None, params=None, double_tol="1e-7",
+def scenario(name, model, mode, q, qd, until, hard, u=None, closed=None, closed_text=None, params=None, double_tol="1e-10",
              check_events=None, tol="1e-40", extra=None, scalar="mp100"):
     S.append(dict(scalar=scalar, name=name, model=model, mode=mode, q=q, qd=qd, u=u or [], until=until, hard=hard, closed=closed,
                   closed_text=closed_text, params=params or {}, double_tol=double_tol, check_events=check_events, tol=tol,
@@ -163,10 +163,10 @@ def on_corner(w, h, th):  # y with the corner L exactly on the floor, to 110 dig
 
 scenario("rocking_block_zeno", "rocking_block", ["L", "Lt"], ["0", on_corner((1, 2), (1, 1), (1, 10)), "1/10"], ["0", "0", "0"], "3",
          "a rocking block: impacts alternate between the corners and accumulate (Zeno); the answer is a bracket of t∞",
-         check_events=6, double_tol="1e-6")
+         check_events=6)
 scenario("grazing_oscillator", "oscillator_wall", [], ["0"], ["1001/1000"], "1",
          "a grazing approach: an oscillator whose amplitude exceeds the wall distance by 0.1%, an impact at speed 0.045",
-         closed=grazing(mp.mpf(1001) / 1000, mp.mpf(1) / 2), closed_text="closed form: t = asin(dω/v₀)/ω", double_tol="1e-6")
+         closed=grazing(mp.mpf(1001) / 1000, mp.mpf(1) / 2), closed_text="closed form: t = asin(dω/v₀)/ω")
 scenario("grazing_miss", "oscillator_wall", [], ["0"], ["999/1000"], "2",
          "a near miss: the amplitude is 0.1% short of the wall, the gap dips to 5e-4 and no event may be found",
          closed=lambda: {("final", "q", 0): mp.mpf(999) / 2000 * mp.sin(4)}, closed_text="closed form: x = (v₀/ω) sin ωt, no event")
