@@ -123,6 +123,7 @@ if(RBHD_SICONOS_INCLUDE AND RBHD_SICONOS_KERNEL AND RBHD_SICONOS_NUMERICS)
   target_include_directories(rbhd_siconos SYSTEM PRIVATE ${RBHD_SICONOS_INCLUDE}/siconos ${RBHD_SICONOS_INCLUDE}/siconos/kernel
                              ${RBHD_SICONOS_INCLUDE}/siconos/numerics)
   target_link_libraries(rbhd_siconos PRIVATE rbhd_io nlohmann_json::nlohmann_json ${RBHD_SICONOS_KERNEL} ${RBHD_SICONOS_NUMERICS})
+  target_compile_options(rbhd_siconos PRIVATE ${RBHD_WARNINGS})
 endif()
 
 # The chapter walkthrough (README's main command).
