@@ -121,3 +121,17 @@ if(RBHD_PYTHON)
   set_tests_properties(python_tests python_example PROPERTIES ENVIRONMENT "${rbhd_python_env}" TIMEOUT 120)
   set_tests_properties(python_example PROPERTIES PASS_REGULAR_EXPRESSION "reached_time")
 endif()
+
+# rbhd compare and the reference scenarios (issue 11): compare's unit tests, and every scenario of the
+# suite re-run in double against its stored mp100 answer.
+add_executable(rbhd_compare_tests test_compare.cpp)
+target_link_libraries(rbhd_compare_tests PRIVATE rbhd_io GTest::gtest GTest::gtest_main)
+target_include_directories(rbhd_compare_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rbhd_compare_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
+target_compile_options(rbhd_compare_tests PRIVATE ${RBHD_WARNINGS})
+gtest_discover_tests(rbhd_compare_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME scenarios_check COMMAND rbhd_cli scenarios check)  # exit code 1 unless every scenario is reproduced
+if(TARGET rbhd_mujoco)
+  add_test(NAME peer_mujoco_ball COMMAND ${CMAKE_COMMAND} -DRBHD=$<TARGET_FILE:rbhd_cli> -DMUJOCO=$<TARGET_FILE:rbhd_mujoco>
+           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/peer_mujoco -P ${CMAKE_CURRENT_SOURCE_DIR}/peers/mujoco_ball.cmake)
+endif()

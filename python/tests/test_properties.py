@@ -1,9 +1,6 @@
 """Properties a simulator tester would write, one per component, over random chapter states
 (chapter_states.py), exact in rational except for simulate."""
-import os
-import subprocess
 from fractions import Fraction
-from pathlib import Path
 
 import pytest
 from hypothesis import assume, given, strategies as st
@@ -72,12 +69,11 @@ def test_guard_candidate_is_the_reset_then_the_flow(model, state, u):
 
 @given(st.fractions(min_value=Fraction(1, 16), max_value=Fraction(15, 16), max_denominator=16),
        st.fractions(min_value=Fraction(1, 16), max_value=Fraction(15, 16), max_denominator=16),
-       st.tuples(st.floats(-4, 4), st.floats(-4, 4)), st.tuples(st.floats(-3, 0), st.floats(-12, 0)))
+       st.tuples(st.floats(-4, 4), st.floats(-4, 4)), st.tuples(st.floats(-3, 3), st.floats(-12, 0)))
 def test_simulate_never_lets_a_gap_below_the_tolerance_at_an_event(chapter, a, b, qd, u):
     """From the interior, at every event (and every dense point) each gap is ≥ −2¹⁰ ε · scale, the zero
-    test of docs/conventions.md §7, and each event's qd⁺ satisfies A_to qd⁺ = 0 to rounding. The input pushes down and left
-    (u_x ≤ 0): with u_x > 0 a run that ends bouncing into the corner 23 never returns (the open bug of
-    test_open_bug_the_run_into_corner_23_returns)."""
+    test of docs/conventions.md §7, and each event's qd⁺ satisfies A_to qd⁺ = 0 to rounding. The input pushes down, left
+    or right (with u_x > 0 runs end bouncing into the corner 23: see test_the_run_into_corner_23_is_zeno)."""
     y = -1 + 2 * a
     q = [float((y - 3) / 2 + 3 * b), float(y)]
     run = chapter.simulate([], q, list(qd), u=list(u), until=2, trajectory=True)
@@ -96,15 +92,11 @@ def test_simulate_never_lets_a_gap_below_the_tolerance_at_an_event(chapter, a, b
         assert all(g >= -2**10 * EPS * scale[k] for k, g in zip(["1", "2", "3", "4"], gg)), (qq, gg)
 
 
-@pytest.mark.xfail(strict=True, reason="open bug: the simulator never returns on impacts accumulating at the "
-                   "corner 23 under u = (2, -12) (found by the property above with u_x > 0)")
-def test_open_bug_the_run_into_corner_23_returns():
-    """`rbhd simulate examples/models/chapter.json --mode {} --q 0.125,-0.35 --qd -0.3333333333333333,0
-    --u 2,-12 --until 1.9` should end (reached_time or zeno) in milliseconds; it runs on (1.8 returns)."""
-    exe = os.environ.get("RBHD", str(Path(CHAPTER).parents[2] / "build" / "rbhd"))
-    args = [exe, "simulate", CHAPTER, "--mode", "{}", "--q", "0.125,-0.35", "--qd", "-0.3333333333333333,0",
-            "--u", "2,-12", "--until", "1.9"]
-    try:
-        subprocess.run(args, capture_output=True, timeout=1, check=False)
-    except subprocess.TimeoutExpired:
-        pytest.fail("no answer within 1 s")
+def test_the_run_into_corner_23_is_zeno(chapter):
+    """Found by the property above with u_x > 0: `rbhd simulate examples/models/chapter.json --mode {}
+    --q 0.125,-0.35 --qd -0.3333333333333333,0 --u 2,-12 --until 1.9` never returned. Impacts alternate
+    between walls 3 and 2 and accumulate at the corner; the run now ends with zeno and a bracket."""
+    run = chapter.simulate([], [0.125, -0.35], [-1 / 3, 0], u=[2, -12], until=1.9)
+    assert run["status"] == "zeno"
+    lo, hi = run["accumulation"]["lower"], run["accumulation"]["upper"]
+    assert run["events"][-1]["t"] <= hi and lo <= hi <= lo + 1e-6 * hi

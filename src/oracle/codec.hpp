@@ -207,6 +207,8 @@ class JsonRequest {
   std::size_t to_size(const char* key) const { return r_[key].get<std::size_t>(); }
   bool flag(const char* key, bool otherwise) const { return r_.value(key, otherwise); }
   std::string text(const char* key, const std::string& otherwise) const { return r_.value(key, otherwise); }
+  /// The request itself (fields that are not flat: compare's "rows").
+  const json& raw() const { return r_; }
 
  private:
   const json& r_;
