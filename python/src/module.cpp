@@ -131,6 +131,16 @@ PYBIND11_MODULE(rbhd, m) {
            "The execution from (mode, q, qd): {events, arcs, status, message, final, stats, ...}; keywords "
            "until (required), u, t, tol, max_step, output_step, samples, max_events, drift, zeno, zeno_width, "
            "trajectory, scalar.")
+      .def("compare",
+           [](Model& s, py::handle candidate, const py::kwargs& o) {
+             // A path is the request's "csv"; anything else (a list of rows) its "rows".
+             if (py::isinstance<py::str>(candidate)) return s.answer(request("compare", {{"csv", candidate}}, o), true);
+             return s.answer(request("compare", {{"rows", candidate}}, o), true);
+           },
+           "candidate"_a,
+           "Another simulator's trajectory (a CSV path, or rows [t, q..., qd...]) against rbhd's execution: "
+           "{verdict, events, extra_events, max_state_error, max_penetration, energy, reset_violations, "
+           "force_violations, ...}; keywords mode, u, columns, gap_tol, vel_tol, tol, trajectory.")
       .def("_time_core",
            [](Model& s, const char* op, int repeats, const py::kwargs& o) {
              return s.time_core(request(op, {}, o), repeats);
