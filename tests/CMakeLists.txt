@@ -112,7 +112,18 @@ endif()
 
 # The Python module's tests (python/tests, pytest and Hypothesis) and its example script, with the
 # module and the command line from this build.
+# They need pytest, Hypothesis and numpy in the interpreter the module is built for; an interpreter without
+# them (a pyenv one ahead of Debian's on PATH) is named at configure time, and the tests are not registered.
 if(RBHD_PYTHON)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, hypothesis, numpy"
+                  RESULT_VARIABLE rbhd_python_test_modules OUTPUT_QUIET ERROR_QUIET)
+  if(NOT rbhd_python_test_modules EQUAL 0)
+    message(WARNING "${Python_EXECUTABLE} lacks pytest, hypothesis or numpy: the Python tests are not registered "
+                    "(Debian: apt-get install python3-pytest python3-hypothesis python3-numpy, and configure with "
+                    "-DPython_EXECUTABLE=/usr/bin/python3)")
+  endif()
+endif()
+if(RBHD_PYTHON AND rbhd_python_test_modules EQUAL 0)
   set(rbhd_python_env "PYTHONPATH=$<TARGET_FILE_DIR:rbhd_python>" "RBHD=$<TARGET_FILE:rbhd_cli>"
       "RBHD_MODELS=${PROJECT_SOURCE_DIR}/examples/models")
   add_test(NAME python_tests COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
