@@ -33,7 +33,12 @@ find_package(simdjson 3.0 REQUIRED)  # libsimdjson-dev: the oracle's fast reader
 # SYSTEM headers, so their own warnings are silent. The exception list, for warnings GCC 12 raises in
 # third-party code after inlining it into ours (where SYSTEM does not apply):
 #   -Wno-maybe-uninitialized  false positives inside Boost.Multiprecision's cpp_int limb storage at -O2.
+#   -Wno-restrict             GCC 12's false positive inside libstdc++'s "literal" + std::string&& at -O3
+#                             (GCC bug 105329, fixed in GCC 13; docs/platform.md §6).
 set(RBHD_WARNINGS -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND RBHD_WARNINGS -Wno-restrict)
+endif()
 if(RBHD_WERROR)
   list(APPEND RBHD_WARNINGS -Werror)
 endif()
@@ -96,6 +101,9 @@ target_compile_options(rbhd_guard_mix PRIVATE ${RBHD_WARNINGS})
 add_executable(rbhd_guard_scale bench/guard_scale.cpp)
 target_link_libraries(rbhd_guard_scale PRIVATE rbhd)
 target_compile_options(rbhd_guard_scale PRIVATE ${RBHD_WARNINGS})
+# python3 bench/startup.py build — the command line's start-up against this empty C++ program
+add_executable(rbhd_empty bench/empty.cpp)
+
 # ./build/rbhd_simulate_bench examples/models — accuracy and time of executions against closed forms
 add_executable(rbhd_simulate_bench bench/simulate.cpp)
 target_link_libraries(rbhd_simulate_bench PRIVATE rbhd_io)

@@ -45,18 +45,12 @@ Mode ConstraintSet::over_normals(Mode N) const {
 }
 
 std::string ConstraintSet::label(Mode I) const {
-  bool short_names = true, zero_taken = false;
-  for (const auto& c : items_) {
-    short_names = short_names && c.name.size() == 1;
-    zero_taken = zero_taken || c.name == "0";
-  }
-  if (I.empty()) return zero_taken ? "{}" : "0";
+  bool chapter = true;  // the chapter's notation: one character per name, "0" free for the empty mode
+  for (const auto& c : items_) chapter = chapter && c.name.size() == 1 && c.name != "0";
   std::string s;
-  for (auto i : I.indices()) {
-    if (!short_names && !s.empty()) s += ",";
-    s += items_[i].name;
-  }
-  return s;
+  for (auto i : I.indices()) s += (!chapter && !s.empty() ? "," : "") + items_[i].name;
+  if (chapter) return I.empty() ? "0" : s;
+  return "{" + s + "}";
 }
 
 std::vector<std::string> ConstraintSet::names(Mode I) const {

@@ -35,17 +35,78 @@ template <class S> std::vector<Vec<S>> samples(const ModelSpec& spec, std::vecto
   return samples;
 }
 
+/// Why M is not symmetric positive definite, or "" if it is: the first asymmetric entry pair, or the
+/// first pivot of its Gaussian elimination (the ratio of consecutive leading minors) that is not
+/// positive — the test of is_symmetric_positive_definite (impl/linear.ipp), worded.
+template <class S> std::string spd_failure(const Mat<S>& M) {
+  const S scale = max_abs(M);
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    for (Eigen::Index j = 0; j < i; ++j)
+      if (!Tolerance<S>::is_zero(S(M(i, j) - M(j, i)), scale))
+        return "not symmetric: M(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") = " + to_string<S>(M(i, j)) +
+               " but M(" + std::to_string(j + 1) + "," + std::to_string(i + 1) + ") = " + to_string<S>(M(j, i));
+  Mat<S> L = M;
+  for (Eigen::Index k = 0; k < L.rows(); ++k) {
+    if (!(L(k, k) > Tolerance<S>::absolute(scale)))
+      return "not positive definite: pivot " + std::to_string(k + 1) + " of its elimination (leading minor " +
+             std::to_string(k + 1) + " / leading minor " + std::to_string(k) + ") is " + to_string<S>(L(k, k));
+    for (Eigen::Index i = k + 1; i < L.rows(); ++i) {
+      const S factor = L(i, k) / L(k, k);
+      for (Eigen::Index j = k; j < L.cols(); ++j) L(i, j) -= factor * L(k, j);
+    }
+  }
+  return "";
+}
+
+template <class S> std::string point(const Vec<S>& q) {
+  std::string s = "q = (";
+  for (Eigen::Index i = 0; i < q.size(); ++i) s += (i ? ", " : "") + to_string<S>(q[i]);
+  return s + ")";
+}
+
+/// Problems, each reported once: at the first sample point where it shows, with the count of the others.
+class Problems {
+ public:
+  void add(const std::string& code, const std::string& what, const std::string& detail, const std::string& where) {
+    for (auto& p : list_)
+      if (p.code == code && p.what == what) {
+        ++p.more;
+        return;
+      }
+    list_.push_back({code, what, detail, where, 0});
+  }
+  template <class W> void write(W& w) const {
+    w.begin_array();
+    for (const auto& p : list_) {
+      w.begin_object();
+      w.key("code"), w.string(p.code);
+      w.key("message"), w.string(p.what + (p.detail.empty() ? "" : ": " + p.detail) + (p.where.empty() ? "" : " at " + p.where) +
+                                 (p.more ? " (and at " + std::to_string(p.more) + " more sample points)" : ""));
+      w.end_object();
+    }
+    w.end_array();
+  }
+  bool empty() const { return list_.empty(); }
+
+ private:
+  struct Entry {
+    std::string code, what, detail, where;
+    std::size_t more;
+  };
+  std::vector<Entry> list_;
+};
+
 }  // namespace
 
 template <class S, class W> void check_op(const ModelSpec& spec, W& w) {
-  std::vector<Problem> problems;
-  const std::vector<Vec<S>> at = samples<S>(spec, problems);
+  std::vector<Problem> box;
+  const std::vector<Vec<S>> at = samples<S>(spec, box);
+  Problems problems;
+  for (const auto& p : box) problems.add(p.code, p.message, "", "");
   const ExpressionModel<S> e(spec);
   for (const auto& q : at) {
-    if (is_symmetric_positive_definite<S>(e.mass(q))) continue;
-    std::string where;
-    for (Eigen::Index i = 0; i < q.size(); ++i) where += (i ? ", " : "") + to_string<S>(q[i]);
-    problems.push_back({"model_invalid", "mass matrix is not symmetric positive definite at q = (" + where + ")"});
+    const std::string why = spd_failure<S>(e.mass(q));
+    if (!why.empty()) problems.add("model_invalid", "the mass matrix M(q) is " + why.substr(0, why.find(':')), why.substr(why.find(':') + 2), point(q));
   }
   // Derived Jacobians ∂a_k/∂q against central differences in mp100 (h = 1e-30: error O(h²)).
   const ExpressionModel<mp100> hi(spec);
@@ -56,7 +117,7 @@ template <class S, class W> void check_op(const ModelSpec& spec, W& w) {
     try {
       A = hi.rows(x);
     } catch (const Error& err) {
-      problems.push_back({err.code(), err.what()});
+      problems.add(err.code(), err.what(), "", point(q));
       continue;
     }
     for (Eigen::Index j = 0; j < x.size(); ++j) {
@@ -66,22 +127,27 @@ template <class S, class W> void check_op(const ModelSpec& spec, W& w) {
       for (std::size_t k = 0; k < spec.K.size(); ++k) {
         const auto kk = static_cast<Eigen::Index>(k);
         if (spec.K.is_normal(k) && abs(A(kk, j) - fd[kk]) > tolerance * (1 + abs(fd[kk])))
-          problems.push_back({"model_invalid", "gap of '" + spec.K[k].name + "': ∂/∂" + spec.coordinates[static_cast<std::size_t>(j)] +
-                                                   " by AD differs from central differences at a sample point"});
+          problems.add("model_invalid",
+                       "gap of '" + spec.K[k].name + "': ∂/∂" + spec.coordinates[static_cast<std::size_t>(j)] +
+                           " by AD differs from central differences",
+                       to_string(A(kk, j)) + " against " + to_string(fd[kk]), point(q));
       }
     }
   }
   w.begin_object();
   w.key("polyhedral"), w.boolean(spec.polyhedral());
-  w.key("problems"), w.begin_array();
-  for (const auto& p : problems) {
+  w.key("problems"), problems.write(w);
+  w.key("valid"), w.boolean(problems.empty());
+  // A nonlinear model is checked at q = 0 only, and its modes need a box to search (docs/model-format.md).
+  w.key("warnings"), w.begin_array();
+  if (!spec.polyhedral() && spec.configuration_box.empty()) {
     w.begin_object();
-    w.key("code"), w.string(p.code);
-    w.key("message"), w.string(p.message);
+    w.key("code"), w.string("no_configuration_box");
+    w.key("message"), w.string("the model is nonlinear and has no configuration_box: check tests it at q = 0 only, and "
+                               "modes, transitions and achievable need the box to search for witnesses");
     w.end_object();
   }
   w.end_array();
-  w.key("valid"), w.boolean(problems.empty());
   w.end_object();
 }
 

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -102,6 +103,8 @@ class Reader {
     for (std::size_t i = 0; i < spec_.parameter_values.size(); ++i) {
       try {
         (void)parse_scalar<rational>(spec_.parameter_values[i]);
+        RBHD_THROW_UNLESS(std::isfinite(parse_scalar<double>(spec_.parameter_values[i])), "not_a_number",
+                          spec_.parameter_values[i] << " is beyond the range of double (|x| < 1.8e308)");
       } catch (const Error& e) {
         fail("not_a_number", "parameters." + spec_.parameter_names[i], e.what());
       }

@@ -1,4 +1,5 @@
-// The CSV trajectory of a `simulate` answer (rbhd/io/plot.hpp).
+// The CSV trajectory of a `simulate` answer (rbhd/io/plot.hpp): t, j, the mode, q, qd, λ per row and the
+// gap of each normal; the mode is one field, quoted as RFC 4180 quotes a field with a comma.
 #include "rbhd/io/plot.hpp"
 
 #include "rbhd/compare/candidate.hpp"
@@ -15,7 +16,8 @@ void write_csv(std::ostream& out, const nlohmann::json& simulation, const ModelS
   for (const auto& c : spec.coordinates) out << ",q_" << c;
   for (const auto& c : spec.coordinates) out << ",qd_" << c;
   for (std::size_t k = 0; k < K.size(); ++k) out << ",lambda_" << K[k].name;
-  for (std::size_t k = 0; k < K.size(); ++k) out << ",gap_" << K[k].name;
+  for (std::size_t k = 0; k < K.size(); ++k)
+    if (K.is_normal(k)) out << ",gap_" << K[k].name;  // a tangential row's gap is its normal's
   out << "\n";
   for (const auto& p : simulation.at("trajectory")) {
     const Mode I = K.mode(p.at("mode").get<std::vector<std::string>>());
@@ -26,7 +28,8 @@ void write_csv(std::ostream& out, const nlohmann::json& simulation, const ModelS
       out << ",";
       if (p.at("lambda").contains(K[k].name)) out << cell(p.at("lambda").at(K[k].name));
     }
-    for (const auto& x : p.at("gaps")) out << "," << cell(x);
+    for (std::size_t k = 0; k < K.size(); ++k)
+      if (K.is_normal(k)) out << "," << cell(p.at("gaps").at(k));
     out << "\n";
   }
 }

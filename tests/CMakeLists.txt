@@ -88,6 +88,32 @@ rbhd_cli_test(simulate_bad_zeno "simulate ${rocking} --zeno maybe" -DEXPECT_RC=2
 rbhd_cli_test(simulate_progress "simulate ${chapter} --mode {} --q 0,0 --qd 1,0 --u 0,-10 --until 4 --max-step 2e-5 --progress"
               "-DSTDERR_MATCH=rbhd simulate: t = [0-9.e-]+, [0-9]+ events so far")
 
+# Every text printer on nonlinear models (issue 12 §4): labels {L,Lt}, transitions "I → J", the empty
+# mode {} or 0, an exclusion with no witness, check's exit code 2 and its warning, --scalar auto, and the
+# chapter's notation as input: --mode 12 is --mode 1,2 and --mode 0 is --mode {}.
+set(annulus ${golden}/annulus.json)
+set(rocking_at "${PROJECT_SOURCE_DIR}/examples/models/rocking_block.json --q 0,1.0449208736014398,0.1")
+rbhd_cli_test(modes_no_witness "modes ${annulus}" "-DSTDOUT_MATCH=excluded: {inner,outer} \\(no witness found\\)")
+rbhd_cli_test(transitions_nonlinear "transitions ${PROJECT_SOURCE_DIR}/examples/models/rocking_block.json" "-DSTDOUT_MATCH=  {} → {L}\n.*  {L,Lt} → {L}\n")
+rbhd_cli_test(achievable_nonlinear "achievable ${annulus} --u 1,0" "-DSTDOUT_MATCH=  {} → {outer}  non-impulsive, witness q = ")
+rbhd_cli_test(domain_nonlinear "domain ${rocking_at} --mode L,Lt --qd 0,0,0" "-DSTDOUT_MATCH=^in the domain\n$")
+rbhd_cli_test(flow_nonlinear "flow ${rocking_at} --mode {L,Lt} --qd 0,0,0" "-DSTDOUT_MATCH=^q̈ = \\(.*\nλ: L = .*, Lt = ")
+rbhd_cli_test(reset_nonlinear "reset ${rocking_at} --from {} --to L,Lt --qd 0,-1,0" "-DSTDOUT_MATCH=qd⁺ = \\(.*\nP̂: L = ")
+rbhd_cli_test(guard_nonlinear "guard ${rocking_at} --mode {} --qd 0,-1,0" "-DSTDOUT_MATCH=^impulsive, scope {L,Lt}\n")
+rbhd_cli_test(check_valid "check ${PROJECT_SOURCE_DIR}/examples/models/bar.json" "-DSTDOUT_MATCH=^valid\n$")
+rbhd_cli_test(check_warning "check ${golden}/annulus_nobox.json" "-DSTDOUT_MATCH=^valid\n  warning: the model is nonlinear and has no configuration_box")
+rbhd_cli_test(check_invalid "check ${golden}/not_spd.json" -DEXPECT_RC=2
+              "-DSTDOUT_MATCH=^invalid\n  model_invalid: the mass matrix M\\(q\\) is not positive definite: pivot 2 .* at q = \\(-2, -1\\) \\(and at 3 more sample points\\)\n$")
+rbhd_cli_test(param_overflow "guard ${PROJECT_SOURCE_DIR}/examples/models/bar.json --mode {} --q 0,1,0 --qd 0,0,0 --param g=1e400" -DEXPECT_RC=2
+              "-DSTDERR_MATCH=not_a_number: .*parameters.g")
+rbhd_cli_test(scalar_auto "modes ${chapter}" "-DSTDOUT_MATCH=\\(9 modes, exact, in rational\\)")
+rbhd_cli_test(mode_concatenated "guard ${chapter} --mode 14 --q -1,1 --qd 0,0 --u 0,-10 --scalar rational" -DGOLDEN=${golden}/chapter_guard_14.txt)
+rbhd_cli_test(mode_comma "guard ${chapter} --mode 1,4 --q -1,1 --qd 0,0 --u 0,-10 --scalar rational" -DGOLDEN=${golden}/chapter_guard_14.txt)
+rbhd_cli_test(mode_zero "guard ${chapter} --mode 0 --q 0,0 --qd 1,0 --u 0,-10" -DGOLDEN=${golden}/chapter_guard_0.txt)
+rbhd_cli_test(mode_braces "guard ${chapter} --mode {} --q 0,0 --qd 1,0 --u 0,-10" -DGOLDEN=${golden}/chapter_guard_0.txt)
+rbhd_cli_test(mode_unknown "guard ${chapter} --mode 15 --q 0,0 --qd 1,0" -DEXPECT_RC=2 "-DSTDERR_MATCH=usage: --mode 15: '15' is not a constraint")
+rbhd_cli_test(mode_unknown_long "guard ${rocking_at} --mode LR --qd 0,0,0" -DEXPECT_RC=2 "-DSTDERR_MATCH=usage: --mode LR: 'LR' is not a constraint")
+
 # The fuzz properties of the readers under AddressSanitizer + UndefinedBehaviorSanitizer in every
 # build (issue "Model files…", §4): the model parser, the expression parser and the JSON-lines oracle
 # are compiled instrumented into this executable (the linker then takes no copy of them from the

@@ -8,6 +8,7 @@
 #include "model_files.hpp"
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace rbhd::testing {
@@ -48,7 +49,17 @@ RC_GTEST_PROP(Fuzz, ModelParserOnlyThrowsCodedErrors, ()) {
     const auto a = o.answer_line(R"({"op":"check"})");
     RC_ASSERT(a.contains("ok"));
   } catch (const Error& e) {
-    RC_ASSERT(!e.code().empty());
+    // Text that is not JSON is a parse_error that says so; JSON that is not a model is one of the
+    // model file's codes (docs/protocol.md §5), and the message names the file.
+    if (!nlohmann::json::accept(text)) {
+      RC_ASSERT(e.code() == "parse_error");
+      RC_ASSERT(std::string(e.what()).rfind("fuzz.json: malformed JSON", 0) == 0);
+    } else {
+      static const std::set<std::string> model_codes = {"parse_error", "model_invalid", "unknown_name", "not_a_number",
+                                                        "dimension_mismatch", "not_exact"};
+      RC_ASSERT(model_codes.count(e.code()) == 1u);
+      RC_ASSERT(std::string(e.what()).find("fuzz.json") != std::string::npos);
+    }
     RC_CLASSIFY(true, e.code());
   }
 }
@@ -67,7 +78,24 @@ RC_GTEST_PROP(Fuzz, QueryLinesAlwaysGetOneAnswer, ()) {
   RC_ASSERT(text == json_text(a));
   RC_ASSERT(a.is_object());
   RC_ASSERT(a["ok"].is_boolean());
-  if (!a["ok"].get<bool>()) RC_CLASSIFY(true, a["error"]["code"].get<std::string>());
+  if (a["ok"].get<bool>()) return;
+  // The class of the error follows from the line: not JSON → parse_error; not an object with a known
+  // op → parse_error or unknown_op; else a code of docs/protocol.md §5 other than those of a model file.
+  const std::string code = a["error"]["code"].get<std::string>();
+  RC_CLASSIFY(true, code);
+  const nlohmann::json request = nlohmann::json::parse(line, nullptr, false);
+  static const std::set<std::string> ops = {"check", "modes", "transitions", "achievable", "domain", "flow", "reset", "guard", "simulate", "compare"};
+  if (request.is_discarded()) {
+    RC_ASSERT(code == "parse_error");
+  } else if (!request.is_object() || !request.contains("op") || !request["op"].is_string() ||
+             ops.count(request["op"].get<std::string>()) == 0) {
+    RC_ASSERT(code == "parse_error" || code == "unknown_op");
+  } else {
+    static const std::set<std::string> request_codes = {"parse_error", "usage", "unknown_constraint", "not_a_mode", "dimension_mismatch",
+                                                        "not_a_number", "state_not_in_domain", "slip_required", "singular_constraints",
+                                                        "not_exact", "not_supported"};
+    RC_ASSERT(request_codes.count(code) == 1u);
+  }
 }
 
 RC_GTEST_PROP(Fuzz, ExpressionsParseOrFailCleanly, ()) {

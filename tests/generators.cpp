@@ -158,37 +158,40 @@ rc::Gen<RandomSystem> random_friction_system(int max_extra) {
     RandomSystem s;
     s.model.emplace(K, M, C, d, mu);
     // A face: a random set of walls, shrunk until realised (normals only; tangential rows carry no gap).
-    const Mode normals_set = K.normals();
-    Mode N = normals_set & Mode(*rc::gen::inRange<std::uint64_t>(0, std::uint64_t{1} << k));
-    Mat<Q> Cn(normals_set.size(), n);
-    Vec<Q> dn(normals_set.size());
-    std::optional<Vec<Q>> q;
-    for (;;) {
-      LinearSystem<Q> lp(n);
-      for (auto i : normals_set.indices()) {
-        const auto ii = static_cast<Eigen::Index>(i);
-        if (N.contains(i)) lp.equal(C.row(ii).transpose(), d[ii]);
-        else lp.at_least(C.row(ii).transpose(), d[ii]);
-      }
-      if (auto w = lp.solve()) {
-        q = w->x;
-        break;
-      }
-      N = N.without(N.indices().back());
-    }
-    const auto x0 = snapshot(s.m(), State<Q>{*q, Vec<Q>::Zero(n)});
-    const Mode T = touching(x0);
-    s.I = T & Mode(*rc::gen::inRange<std::uint64_t>(0, std::uint64_t{1} << k));
-    s.I = s.I | (K.over_normals(s.I).minus(s.I) & Mode(*rc::gen::inRange<std::uint64_t>(0, std::uint64_t{1} << k)));
-    Mat<Q> AI(s.I.size(), n);
-    Eigen::Index r = 0;
-    for (auto i : s.I.indices()) AI.row(r++) = C.row(static_cast<Eigen::Index>(i));
-    const Mat<Q> Z = solve_affine<Q>(AI, Vec<Q>::Zero(AI.rows())).nullspace;
-    s.x = {*q, Z * draw_vec(Z.cols(), -3, 3)};
-    if (*rc::gen::inRange(0, 4) == 0) s.x.qd.setZero();
-    s.u = draw_vec(n, -3, 3);
+    place_on_face(s, C, d, K.normals() & Mode(*rc::gen::inRange<std::uint64_t>(0, std::uint64_t{1} << k)), false);
     return s;
   });
+}
+
+void place_on_face(RandomSystem& s, const Mat<Q>& C, const Vec<Q>& d, Mode N, bool strict) {
+  const ConstraintSet& K = s.m().constraints();
+  const Eigen::Index n = C.cols();
+  const auto k = static_cast<Eigen::Index>(K.size());
+  std::optional<Vec<Q>> q;
+  for (;;) {
+    LinearSystem<Q> lp(n);
+    for (auto i : K.normals().indices()) {
+      const auto ii = static_cast<Eigen::Index>(i);
+      if (N.contains(i)) lp.equal(C.row(ii).transpose(), d[ii]);
+      else if (strict) lp.greater(C.row(ii).transpose(), d[ii]);
+      else lp.at_least(C.row(ii).transpose(), d[ii]);
+    }
+    if (auto w = lp.solve()) {
+      q = w->x;
+      break;
+    }
+    N = N.without(N.indices().back());
+  }
+  const Mode T = touching(snapshot(s.m(), State<Q>{*q, Vec<Q>::Zero(n)}));
+  s.I = T & Mode(*rc::gen::inRange<std::uint64_t>(0, std::uint64_t{1} << k));
+  s.I = s.I | (K.over_normals(s.I).minus(s.I) & Mode(*rc::gen::inRange<std::uint64_t>(0, std::uint64_t{1} << k)));
+  Mat<Q> AI(s.I.size(), n);
+  Eigen::Index r = 0;
+  for (auto i : s.I.indices()) AI.row(r++) = C.row(static_cast<Eigen::Index>(i));
+  const Mat<Q> Z = solve_affine<Q>(AI, Vec<Q>::Zero(AI.rows())).nullspace;
+  s.x = {*q, Z * draw_vec(Z.cols(), -3, 3)};
+  if (*rc::gen::inRange(0, 4) == 0) s.x.qd.setZero();
+  s.u = draw_vec(n, -3, 3);
 }
 
 rc::Gen<std::optional<RandomSystem>> with_velocity(rc::Gen<RandomSystem> g, Velocity v) {

@@ -42,6 +42,12 @@ rc::Gen<RandomSystem> random_friction_system(int max_extra = 2);
 /// I is a random α-closed set of touching rows, qd random in ker A_I (zero with probability 1/4).
 rc::Gen<RandomSystem> random_spatial_friction_system();
 
+/// Puts s, whose model has the rows C and offsets d, on a face: the normals of N touch (N shrunk from
+/// its last row until some configuration realises it) and the other normals hold — strictly when
+/// `strict`; I is a random α-closed set of the touching rows, qd random in ker A_I (zero with
+/// probability 1/4) and u random. Shared by the generators above.
+void place_on_face(RandomSystem& s, const Mat<rational>& C, const Vec<rational>& d, Mode N, bool strict);
+
 /// Velocity choices: `Kind::impact` makes some touching normal outside I approach (A_k qd < 0),
 /// `Kind::resting` makes none approach, `Kind::any` leaves qd random in ker A_I.
 enum class Velocity { any, impact, resting };

@@ -83,34 +83,7 @@ rc::Gen<RandomSystem> random_spatial_friction_system() {
     Mode N;
     for (int pick = *rc::gen::inRange(0, 3); pick > 0; --pick)
       N = N.with(normal_rows[*rc::gen::inRange<std::size_t>(0, normal_rows.size())]);
-    std::optional<Vec<Q>> q;
-    for (;;) {
-      LinearSystem<Q> lp(n);
-      for (auto i : normal_rows) {
-        const auto ii = static_cast<Eigen::Index>(i);
-        if (N.contains(i)) lp.equal(C.row(ii).transpose(), dv[ii]);
-        else lp.greater(C.row(ii).transpose(), dv[ii]);  // no other wall touches (but a copy)
-      }
-      if (auto w = lp.solve()) {
-        q = w->x;
-        break;
-      }
-      N = N.without(N.indices().back());
-    }
-    const auto x0 = snapshot(s.m(), State<Q>{*q, Vec<Q>::Zero(n)});
-    const Mode T = touching(x0);
-    s.I = T & Mode(*rc::gen::inRange<std::uint64_t>(0, std::uint64_t{1} << k));
-    s.I = s.I | (K.over_normals(s.I).minus(s.I) & Mode(*rc::gen::inRange<std::uint64_t>(0, std::uint64_t{1} << k)));
-    Mat<Q> AI(s.I.size(), n);
-    Eigen::Index r = 0;
-    for (auto i : s.I.indices()) AI.row(r++) = C.row(static_cast<Eigen::Index>(i));
-    const Mat<Q> Z = solve_affine<Q>(AI, Vec<Q>::Zero(AI.rows())).nullspace;
-    Vec<Q> z(Z.cols());
-    for (Eigen::Index i = 0; i < z.size(); ++i) z[i] = Q(*rc::gen::inRange(-3, 4), *rc::gen::inRange(1, 3));
-    s.x = {*q, Z * z};
-    if (*rc::gen::inRange(0, 4) == 0) s.x.qd.setZero();
-    s.u = Vec<Q>(n);
-    for (Eigen::Index i = 0; i < n; ++i) s.u[i] = Q(*rc::gen::inRange(-3, 4));
+    place_on_face(s, C, dv, N, true);  // no other wall touches (but a copy)
     return s;
   });
 }

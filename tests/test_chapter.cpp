@@ -257,11 +257,20 @@ TYPED_TEST(Chapter, Eq45_46_Resets) {
     return reset(this->model, this->M(I), this->M(J), x);
   };
   EXPECT_TRUE(same<S>(R("1", "0", state<S>({"1/3", "1"}, {"5", "0"})).qd, vec<S>({"5", "0"})));
-  EXPECT_TRUE(same<S>(R("12", "1", state<S>({"2", "1"}, {"0", "0"})).qd, vec<S>({"0", "0"})));
-  EXPECT_TRUE(same<S>(R("14", "1", state<S>({"-1", "1"}, {"0", "0"})).qd, vec<S>({"0", "0"})));
-  EXPECT_TRUE(same<S>(R("1", "14", state<S>({"-1", "1"}, {"0", "0"})).qd, vec<S>({"0", "0"})));
-  EXPECT_TRUE(same<S>(R("1", "2", state<S>({"2", "1"}, {"0", "0"})).qd, vec<S>({"0", "0"})));
-  EXPECT_TRUE(same<S>(R("2", "1", state<S>({"2", "1"}, {"0", "0"})).qd, vec<S>({"0", "0"})));
+  // (45)'s other maps are the identity on the states of their guards, where qd = 0 (D_12 and D_14 hold
+  // only qd = 0 in the plane). Applied by (9) to moving states, with answers derived by hand
+  // (M = mI, A_1 = (0, -1), A_2 = (-2, 1), A_4 = (2, -1); M(qd⁺ − qd⁻) = A_Jᵀ P̂):
+  // sliding along wall 2 into the corner 12 (D_2: ẏ = 2ẋ), R_2,1 removes the velocity into wall 1;
+  EXPECT_TRUE(same<S>(R("2", "1", state<S>({"2", "1"}, {"1", "2"})).qd, vec<S>({"1", "0"})));
+  // sliding along wall 1 into the corner 12 at ẋ = 5, R_1,2 projects onto wall 2: qd⁺ = (ẋ, 2ẋ)/5;
+  const auto r12 = R("1", "2", state<S>({"2", "1"}, {"5", "0"}));
+  EXPECT_TRUE(same<S>(r12.qd, vec<S>({"1", "2"})));
+  EXPECT_TRUE(same<S>(r12.impulse[0], S(S(2) * this->m)));  // m(1 − 5, 2 − 0) = P̂_2 (−2, 1)
+  // into the corner 14 both rows act: qd⁺ = 0 with P̂_1 = −5m/2 < 0 (so G_1 sends this state to 4, (44)).
+  const auto r114 = R("1", "14", state<S>({"-1", "1"}, {"-5", "0"}));
+  EXPECT_TRUE(same<S>(r114.qd, vec<S>({"0", "0"})));
+  EXPECT_TRUE(same<S>(r114.impulse[0], S(S(-5) * this->m / S(2))));
+  EXPECT_TRUE(same<S>(r114.impulse[1], S(S(5) * this->m / S(2))));
   const auto r01 = R("0", "1", state<S>({"1/3", "1"}, {"-2", "7"}));
   EXPECT_TRUE(same<S>(r01.qd, vec<S>({"-2", "0"})));
   EXPECT_TRUE(same<S>(r01.q, vec<S>({"1/3", "1"})));

@@ -423,6 +423,91 @@ TEST(Oracle, SimulateCsvAndSvg) {
   EXPECT_THROW(write_svg(sink, no_points, o.spec()), Error);
 }
 
+// A frictional mode is one CSV field (RFC 4180 quotes it), and only normals have gap columns.
+TEST(Oracle, CsvOfAFrictionalRunHasOneModeFieldAndTheGapsOfNormals) {
+  Oracle o(load_model(model_path("rocking_block.json")));
+  const json a = ask(o, R"({"op":"simulate","mode":["L","Lt"],"q":[0,1.0449208736014398,0.1],"qd":[0,0,0],"until":0.1,"trajectory":true})");
+  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+  std::ostringstream csv;
+  write_csv(csv, a, o.spec());
+  std::istringstream in(csv.str());
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,j,mode,q_x,q_y,q_theta,qd_x,qd_y,qd_theta,lambda_L,lambda_Lt,lambda_R,lambda_Rt,gap_L,gap_R");
+  ASSERT_TRUE(std::getline(in, row));
+  std::vector<std::string> fields;  // RFC 4180: a quoted field may hold commas
+  std::string field;
+  bool quoted = false;
+  for (char c : row) {
+    if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) fields.push_back(field), field.clear();
+    else field += c;
+  }
+  fields.push_back(field);
+  ASSERT_EQ(fields.size(), 15u) << row;
+  EXPECT_EQ(fields[2], "{L,Lt}");
+}
+
+// A field the op does not read is a usage error naming it and the fields the op reads, on both the
+// general and the fast path: a misspelt "uu" must not silently leave u at zero.
+TEST(Oracle, UnknownFieldsAreUsageErrors) {
+  Oracle o(load_model(model_path("chapter.json")));
+  const std::string line = R"({"op":"guard","mode":["1"],"q":[-1,1],"qd":[-5,0],"uu":[0,-10]})";
+  const json a = ask(o, line);
+  ASSERT_FALSE(a["ok"].get<bool>());
+  EXPECT_EQ(a["error"]["code"], "usage");
+  EXPECT_EQ(a["error"]["message"], "unknown field \"uu\" for op guard (it reads: op, id, scalar, mode, q, qd, u, t, max_trend_order)");
+  std::string text;
+  o.answer_text(line, text);
+  EXPECT_EQ(text, json_text(a));
+  EXPECT_EQ(ask(o, R"({"op":"modes","u":[0,0]})")["error"]["code"], "usage");
+  EXPECT_EQ(ask(o, R"({"op":"simulate","mode":[],"q":[0,0],"qd":[1,0],"until":1,"tolerance":1e-9})")["error"]["code"], "usage");
+  EXPECT_TRUE(ask(o, R"({"op":"guard","id":3,"scalar":"double","mode":["1"],"q":[-1,1],"qd":[-5,0],"u":[0,-10],"t":0,"max_trend_order":2})")["ok"]
+                  .get<bool>());
+}
+
+// "scalar" defaults to "auto": the set-valued ops of a polyhedral model answer exactly (rational), and
+// say which arithmetic they used; every other op, and every op of a nonlinear model, in double.
+TEST(Oracle, AutoScalarIsRationalForTheSetValuedOpsOfPolyhedralModels) {
+  Oracle o(load_model(model_path("chapter.json")));
+  for (const char* op : {"modes", "transitions", "achievable"}) {
+    const json a = ask(o, std::string(R"({"op":")") + op + "\"}");
+    ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+    EXPECT_EQ(a["scalar"], "rational") << op;
+    EXPECT_TRUE(a["exact"].get<bool>()) << op;
+  }
+  EXPECT_EQ(ask(o, R"({"op":"modes","scalar":"double"})")["scalar"], "double");
+  const json g = ask(o, R"({"op":"guard","mode":["1"],"q":[-1,1],"qd":[-5,0]})");
+  EXPECT_TRUE(g["admissible"][0]["qd_plus"][0].is_number());  // double: numbers, not exact strings
+  Oracle bead(load_model(model_path("bead.json")));
+  EXPECT_EQ(ask(bead, R"({"op":"modes"})")["scalar"], "double");
+  EXPECT_EQ(ask(o, R"({"op":"modes","scalar":"quad"})")["error"]["code"], "usage");
+}
+
+// check reports each problem once, at the first sample point that shows it, with the entry or pivot
+// that fails; a nonlinear model without a configuration box gets a warning, not a problem.
+TEST(Oracle, CheckNamesEachProblemOnceWithWhatFails) {
+  Oracle bad(parse_model(R"({"coordinates":["x","y"],"mass_matrix":[["1","x"],["x","1"]],"constraints":[{"name":"a","gap":"y"}],
+                             "configuration_box":{"x":["-2","2"],"y":["-1","1"]}})",
+                         "bad.json"));
+  const json a = ask(bad, R"({"op":"check"})");
+  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+  EXPECT_FALSE(a["valid"].get<bool>());
+  ASSERT_EQ(a["problems"].size(), 1u) << a.dump();
+  EXPECT_EQ(a["problems"][0]["message"],
+            "the mass matrix M(q) is not positive definite: pivot 2 of its elimination (leading minor 2 / leading minor 1) is -3 "
+            "at q = (-2, -1) (and at 3 more sample points)");
+  Oracle fine(parse_model(R"({"coordinates":["x"],"mass_matrix":[["1"]],"constraints":[{"name":"a","gap":"x"}]})", "one.json"));
+  EXPECT_TRUE(ask(fine, R"({"op":"check"})")["valid"].get<bool>());
+  EXPECT_TRUE(ask(fine, R"({"op":"check"})")["warnings"].empty());  // polyhedral: no box needed
+  Oracle nobox(parse_model(R"({"coordinates":["x","y"],"mass_matrix":[["1","0"],["0","1"]],"constraints":[{"name":"a","gap":"x^2+y^2-1"}]})",
+                           "disk.json"));
+  const json c = ask(nobox, R"({"op":"check"})");
+  EXPECT_TRUE(c["valid"].get<bool>());
+  ASSERT_EQ(c["warnings"].size(), 1u);
+  EXPECT_EQ(c["warnings"][0]["code"], "no_configuration_box");
+}
+
 TEST(Oracle, AnswerTextIsTheAnswerLineDumped) {
   // answer_text reads flat request lines with simdjson and writes their answers without JSON trees;
   // every line must get byte for byte the codec's text of answer_line(line): answers of every op and

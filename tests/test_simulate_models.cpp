@@ -287,8 +287,10 @@ TEST(SimulateConvergence, OscillatorErrorFallsAtOrderFive) {
     sx += log_steps[i], sy += log_error[i], sxx += log_steps[i] * log_steps[i], sxy += log_steps[i] * log_error[i];
   }
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-  EXPECT_GT(slope, -6.5);
-  EXPECT_LT(slope, -3.5) << "order " << -slope;
+  // Order 5, measured 5.86 (rbhd_io_tests --gtest_filter='*OrderFive*'): the band [4.5, 6.5] holds it
+  // and rejects the embedded order-4 solution (an error estimate used as the step) by half an order.
+  EXPECT_GT(slope, -6.5) << "order " << -slope;
+  EXPECT_LT(slope, -4.5) << "order " << -slope;
   RecordProperty("order", std::to_string(-slope));
   std::cout << "observed order " << -slope << "\n";
 }

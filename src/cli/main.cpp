@@ -28,10 +28,36 @@ std::vector<std::string> split(const std::string& s) {
   return r;
 }
 
-json mode_names(const std::string& s) {
+/// A mode as people write it: names comma-separated, optionally in braces ("BL,BLt", "{BL,BLt}"),
+/// "{}" for the empty mode; in the chapter's notation (every name one character, none "0") also
+/// concatenated ("12") and "0" for the empty mode. Returns the constraint names (usage error otherwise).
+json mode_names(const rbhd::ConstraintSet& K, const std::string& option, std::string s) {
+  if (s.size() >= 2 && s.front() == '{' && s.back() == '}') s = s.substr(1, s.size() - 2);
+  bool chapter = true;
+  for (std::size_t i = 0; i < K.size(); ++i) chapter = chapter && K[i].name.size() == 1 && K[i].name != "0";
   json a = json::array();
-  if (s == "{}" || s.empty()) return a;
-  for (const auto& n : split(s)) a.push_back(n);
+  if (s.empty() || (chapter && s == "0")) return a;
+  const auto known = [&](const std::string& n) {
+    for (std::size_t i = 0; i < K.size(); ++i)
+      if (K[i].name == n) return true;
+    return false;
+  };
+  for (const auto& n : split(s)) {
+    if (known(n)) {
+      a.push_back(n);
+      continue;
+    }
+    bool letters = chapter && !n.empty();
+    for (char c : n) letters = letters && known(std::string(1, c));
+    if (!letters) {
+      std::string names;
+      for (std::size_t i = 0; i < K.size(); ++i) names += (i ? ", " : "") + K[i].name;
+      throw rbhd::Error("usage", option + " " + s + ": '" + n + "' is not a constraint (" + names +
+                                     "); write a mode as names comma-separated, e.g. " + K[0].name + (K.size() > 1 ? "," + K[1].name : "") +
+                                     ", and {} for the empty mode" + (chapter ? " (or, as the chapter does, concatenated, and 0)" : ""));
+    }
+    for (char c : n) a.push_back(std::string(1, c));
+  }
   return a;
 }
 
@@ -44,6 +70,13 @@ json numbers(const std::string& s) {
 std::string label(const rbhd::ConstraintSet& K, const json& names) {
   std::vector<std::string> n = names.get<std::vector<std::string>>();
   return K.label(K.mode(n));
+}
+
+/// A set of constraints (a scope) in braces: "{12}", "{BL,BLt}", "{}".
+std::string set_label(const rbhd::ConstraintSet& K, const json& names) {
+  if (names.empty()) return "{}";
+  const std::string l = label(K, names);
+  return l.front() == '{' ? l : "{" + l + "}";
 }
 
 std::string vec_text(const json& a) {
@@ -64,16 +97,18 @@ void print_text(const std::string& op, const json& a, const rbhd::ConstraintSet&
   if (op == "modes") {
     o << "𝒥 = {";
     for (std::size_t i = 0; i < a["modes"].size(); ++i) o << (i ? ", " : "") << a["modes"][i]["label"].get<std::string>();
-    o << "}  (" << a["count"] << " modes" << (a["exact"].get<bool>() ? ", exact" : "") << ")\n";
+    o << "}  (" << a["count"] << " modes" << (a["exact"].get<bool>() ? ", exact" : "") << ", in " << a["scalar"].get<std::string>() << ")\n";
     for (const auto& m : a["modes"]) o << "  " << m["label"].get<std::string>() << ": witness q = " << vec_text(m["witness"]["q"]) << "\n";
-    for (const auto& e : a["excluded"]) o << "  excluded: " << label(K, e["normals"]) << " (Farkas y = " << vec_text(e["farkas"]) << ")\n";
+    for (const auto& e : a["excluded"])
+      o << "  excluded: " << label(K, e["normals"])
+        << (e.contains("farkas") ? " (Farkas y = " + vec_text(e["farkas"]) + ")" : " (" + e["reason"].get<std::string>() + ")") << "\n";
   } else if (op == "transitions" || op == "achievable") {
     const json& list = a[op == "transitions" ? "transitions" : "achievable"];
     o << (op == "transitions" ? "Γ" : "Γ̃") << " (" << a["count"] << " transitions"
       << (polyhedral ? "" : op == "transitions" ? ", from the modes' witness search" : ", a lower bound from a witness search")
-      << "):\n";
+      << ", in " << a["scalar"].get<std::string>() << "):\n";
     for (const auto& t : list) {
-      o << "  (" << label(K, t["from"]) << "," << label(K, t["to"]) << ")";
+      o << "  " << label(K, t["from"]) << " → " << label(K, t["to"]);
       if (t.contains("case"))
         o << "  " << t["case"].get<std::string>() << ", witness q = " << vec_text(t["witness"]["q"])
           << ", qd = " << vec_text(t["witness"]["qd"]);
@@ -92,7 +127,7 @@ void print_text(const std::string& op, const json& a, const rbhd::ConstraintSet&
       << "\nmotion unique: " << a["motion_unique"] << ", force unique: " << a["force_unique"] << "\n";
   } else if (op == "guard") {
     const bool iv = a["case"] == "impulsive";
-    o << a["case"].get<std::string>() << ", scope {" << label(K, a["scope"]) << "}\nadmissible ("
+    o << a["case"].get<std::string>() << ", scope " << set_label(K, a["scope"]) << "\nadmissible ("
       << a["admissible"].size() << "):\n";
     for (const auto& c : a["admissible"])
       o << "  " << label(K, c["mode"]) << (c["slip"].empty() ? "" : " slip " + map_text(c["slip"])) << ": "
@@ -125,6 +160,7 @@ void print_text(const std::string& op, const json& a, const rbhd::ConstraintSet&
   } else if (op == "check") {
     o << (a["valid"].get<bool>() ? "valid" : "invalid") << (a["polyhedral"].get<bool>() ? " (polyhedral: exact answers)" : "") << "\n";
     for (const auto& p : a["problems"]) o << "  " << p["code"].get<std::string>() << ": " << p["message"].get<std::string>() << "\n";
+    for (const auto& p : a["warnings"]) o << "  warning: " << p["message"].get<std::string>() << "\n";
   }
 }
 
@@ -133,12 +169,16 @@ void print_text(const std::string& op, const json& a, const rbhd::ConstraintSet&
 int main(int argc, char** argv) {
   CLI::App app{"rbhd — rigid-body hybrid dynamics with plastic impact: the oracle"};
   app.require_subcommand(1);
-  std::string model_path, scalar = "double", mode, from, to, q, qd, u, t;
+  std::string model_path, scalar = "auto", q, qd, u, t;
+  // A mode may come as several words: the shell expands --mode {L,Lt} to --mode L Lt.
+  std::vector<std::string> mode, from, to;
   std::vector<std::string> params;
   bool as_json = false;
   const auto common = [&](CLI::App* c) {
     c->add_option("model", model_path, "model file (JSON)")->required();
-    c->add_option("--scalar", scalar, "double, mp50, mp100 or rational")->check(CLI::IsMember({"double", "mp50", "mp100", "rational"}));
+    c->add_option("--scalar", scalar, "auto (default: rational for modes, transitions and achievable of a polyhedral model, "
+                                      "double otherwise), double, mp50, mp100 or rational")
+        ->check(CLI::IsMember({"auto", "double", "mp50", "mp100", "rational"}));
     c->add_option("--param", params, "override a parameter: name=value");
     c->add_flag("--json", as_json, "print the JSON-lines answer");
   };
@@ -150,24 +190,46 @@ int main(int argc, char** argv) {
     c->add_option("--u", u, "input, comma-separated");
     c->add_option("--t", t, "time");
   };
-  for (const char* name : {"modes", "transitions", "check", "query"}) common(app.add_subcommand(name, name));
-  auto* ach = app.add_subcommand("achievable", "achievable transitions Γ̃");
+  // What each command answers, with an example (docs/protocol.md §3).
+  const std::pair<const char*, const char*> whole[] = {
+      {"modes", "the modes 𝒥 (1): the sets of constraints that can be active at once, each with a witness q, and a "
+                "Farkas certificate for each excluded one.\n  e.g. rbhd modes examples/models/chapter.json"},
+      {"transitions", "Γ (2): the pairs of modes (I, J) with J ⊂ I or I ⊂ J.\n  e.g. rbhd transitions examples/models/chapter.json"},
+      {"check", "validates a model: M(q) symmetric positive definite at sample points, derived Jacobians; exit 2 if "
+                "invalid.\n  e.g. rbhd check examples/models/bar.json"},
+      {"query", "answers JSON-lines requests from stdin, one answer line per request line (docs/protocol.md §4).\n"
+                "  e.g. echo '{\"op\":\"modes\"}' | rbhd query examples/models/chapter.json"}};
+  for (const auto& [name, what] : whole) common(app.add_subcommand(name, what));
+  auto* ach = app.add_subcommand("achievable", "Γ̃: the transitions of Γ some state takes under the input u, each with a witness "
+                                               "state.\n  e.g. rbhd achievable examples/models/chapter.json --u 0,-10");
   common(ach), input(ach);
-  for (const char* name : {"domain", "flow", "guard"}) {
-    auto* c = app.add_subcommand(name, name);
-    common(c), state(c), c->add_option("--mode", mode, "mode: constraint names, comma-separated, {} for none")->required();
+  const char* mode_help = "the mode: constraint names comma-separated (BL,BLt, or {BL,BLt}, which the shell passes as BL BLt), "
+                          "{} for the empty mode; in the chapter's notation (one-character names) also 12 and 0";
+  const std::pair<const char*, const char*> at_state[] = {
+      {"domain", "whether (q, qd) is in the domain D_I (3), and each condition that fails.\n"
+                 "  e.g. rbhd domain examples/models/chapter.json --mode 1 --q 0,0 --qd 0,1"},
+      {"flow", "the flow F_I (4): q̈ and the contact forces λ of mode I at (q, qd) under u.\n"
+               "  e.g. rbhd flow examples/models/chapter.json --mode 1 --q 0,0 --qd 1,0 --u 0,-10"},
+      {"guard", "the guard (5)-(8): the modes the state goes to from mode I, impulsive or not, with P̂ or λ.\n"
+                "  e.g. rbhd guard examples/models/chapter.json --mode 1 --q -1,1 --qd -5,0"}};
+  for (const auto& [name, what] : at_state) {
+    auto* c = app.add_subcommand(name, what);
+    common(c), state(c), c->add_option("--mode", mode, mode_help)->required();
     if (std::string(name) != "domain") input(c);
   }
-  auto* rst = app.add_subcommand("reset", "reset R_{I,J}");
+  auto* rst = app.add_subcommand("reset", "the reset R_{I,J} (9): the post-impact velocity qd⁺ and the impulse P̂ into mode J.\n"
+                                          "  e.g. rbhd reset examples/models/chapter.json --from 1 --to 4 --q -1,1 --qd -5,0");
   common(rst), state(rst);
-  rst->add_option("--from", from)->required();
-  rst->add_option("--to", to)->required();
+  rst->add_option("--from", from, std::string("the mode before the impact; ") + mode_help)->required();
+  rst->add_option("--to", to, "the mode after it, as --from")->required();
   std::string until, tol, max_step, output_step, csv, svg, zeno;
   std::size_t max_events = 0;
   bool progress = false;
-  auto* sim = app.add_subcommand("simulate", "the hybrid execution from (mode, q, qd) until --until");
+  auto* sim = app.add_subcommand("simulate", "the hybrid execution from (mode, q, qd) until --until: its events, arcs and final "
+                                             "state.\n  e.g. rbhd simulate examples/models/chapter.json --mode {} --q 0,0 --qd 1,0 "
+                                             "--u 0,-10 --until 20");
   common(sim), state(sim), input(sim);
-  sim->add_option("--mode", mode, "initial mode: constraint names, comma-separated, {} for none")->required();
+  sim->add_option("--mode", mode, std::string("the initial mode: ") + mode_help)->required();
   sim->add_option("--until", until, "final time")->required();
   sim->add_option("--tol", tol, "integration tolerance (default 1e-14 double, 1e-47 mp50, 1e-97 mp100)");
   sim->add_option("--zeno", zeno, "at accumulating impacts: stop (default) or continue past t∞ from the limit")
@@ -179,10 +241,13 @@ int main(int argc, char** argv) {
   sim->add_option("--csv", csv, "write the trajectory (t, j, mode, q, qd, λ, gaps) to this file");
   sim->add_option("--svg", svg, "draw the execution to this SVG file");
   std::string candidate, gap_tol, vel_tol, compare_tol;
-  auto* cmp = app.add_subcommand("compare", "another simulator's trajectory (CSV) against rbhd's execution from its first state");
+  auto* cmp = app.add_subcommand("compare", "another simulator's trajectory (CSV) against rbhd's execution from its first state: "
+                                            "events matched, state error, penetration, energy; exit 1 if they differ.\n"
+                                            "  e.g. rbhd compare examples/models/ball.json ball.csv");
   common(cmp);
   cmp->add_option("candidate", candidate, "the candidate trajectory: CSV with columns t, q_<coordinate>…, qd_<coordinate>…")->required();
-  cmp->add_option("--mode", mode, "the candidate's first mode (default: read from its first row)");
+  cmp->add_option("--mode", mode, "the candidate's first mode (default: read from its first row); one word: BL,BLt")
+      ->expected(1);  // not more: the candidate file follows
   cmp->add_option("--u", u, "input, comma-separated");
   cmp->add_option("--gap-tol", gap_tol, "a gap within this is touching (default 1e-6)");
   cmp->add_option("--vel-tol", vel_tol, "a velocity within this is zero (default gap-tol / median row spacing)");
@@ -190,7 +255,8 @@ int main(int argc, char** argv) {
   cmp->add_option("--svg", svg, "draw the reference and the candidate overlaid to this SVG file");
   std::string scenario_action;
   std::vector<std::string> scenario_args;
-  auto* scen = app.add_subcommand("scenarios", "the reference scenario suite: list [--json], export DIR, check [NAME…]");
+  auto* scen = app.add_subcommand("scenarios", "the reference scenario suite (no model): list [--json], export DIR, check [NAME…]; "
+                                              "check re-runs each and exits 1 if one is not reproduced.\n  e.g. rbhd scenarios list");
   scen->add_option("action", scenario_action, "list, export or check")->required()->check(CLI::IsMember({"list", "export", "check"}));
   scen->add_option("args", scenario_args, "export: the directory; check: scenario names (default all)");
   scen->add_flag("--json", as_json, "list as JSON");
@@ -233,9 +299,20 @@ int main(int argc, char** argv) {
     return 0;
   }
   json req{{"op", op}, {"scalar", scalar}};
-  if (!mode.empty()) req["mode"] = mode_names(mode);
-  if (!from.empty()) req["from"] = mode_names(from);
-  if (!to.empty()) req["to"] = mode_names(to);
+  try {
+    const rbhd::ConstraintSet& K = oracle->spec().K;
+    const auto words = [](const std::vector<std::string>& w) {
+      std::string s;
+      for (const auto& x : w) s += (s.empty() ? "" : ",") + x;
+      return s;
+    };
+    if (!mode.empty()) req["mode"] = mode_names(K, "--mode", words(mode));
+    if (!from.empty()) req["from"] = mode_names(K, "--from", words(from));
+    if (!to.empty()) req["to"] = mode_names(K, "--to", words(to));
+  } catch (const rbhd::Error& e) {
+    std::cerr << "rbhd: " << e.code() << ": " << e.what() << "\n";
+    return 2;
+  }
   if (!q.empty()) req["q"] = numbers(q);
   if (!qd.empty()) req["qd"] = numbers(qd);
   if (!u.empty()) req["u"] = numbers(u);
@@ -299,6 +376,7 @@ int main(int argc, char** argv) {
     return status == "step_failure" || status == "instantaneous_cycle" ? 1 : 0;
   }
   if (op == "compare" && a["ok"].get<bool>()) return a["verdict"] == "agrees" ? 0 : 1;  // like diff(1)
+  if (op == "check" && a["ok"].get<bool>()) return a["valid"].get<bool>() ? 0 : 2;  // an invalid model is a model error
   if (a["ok"].get<bool>()) return 0;
   return rbhd::is_query_error(a["error"]["code"].get<std::string>()) ? 1 : 2;
 }

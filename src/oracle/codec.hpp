@@ -209,6 +209,10 @@ class JsonRequest {
   std::string text(const char* key, const std::string& otherwise) const { return r_.value(key, otherwise); }
   /// The request itself (fields that are not flat: compare's "rows").
   const json& raw() const { return r_; }
+  /// Calls f(key) for every field of the request.
+  template <class F> void for_each_key(F&& f) const {
+    for (const auto& item : r_.items()) f(std::string_view(item.key()));
+  }
 
  private:
   const json& r_;
@@ -239,6 +243,9 @@ class FastRequest {
   std::size_t to_size(const char* key) const;
   bool flag(const char* key, bool otherwise) const;
   std::string text(const char* key, const std::string& otherwise) const;
+  template <class F> void for_each_key(F&& f) const {
+    for (std::size_t i = 0; i < count_; ++i) f(fields_[i].key);
+  }
 
  private:
   struct Field {

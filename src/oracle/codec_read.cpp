@@ -190,7 +190,7 @@ std::string_view FastRequest::op() const {
 }
 
 std::string_view FastRequest::scalar() const {
-  if (!has("scalar")) return "double";
+  if (!has("scalar")) return "auto";
   const Scalar& s = scalar_field("scalar");
   if (s.kind != Scalar::string) throw NotFast();
   return s.s;

@@ -52,10 +52,12 @@ template <class S, class R, class W> void modes_op(Context& c, std::string_view 
     else
       for (const auto& [I, q] : searched->modes) mode(I, vec_cast<S>(q));
     w.end_array();
+    w.key("scalar"), w.string(ScalarTraits<S>::name);  // the arithmetic used ("auto" resolves, src/oracle/oracle.cpp)
   } else {
     const auto G = transitions(list);
     w.key("count"), w.unsigned_integer(G.size());
     w.key("exact"), w.boolean(exact && exact->exact);
+    w.key("scalar"), w.string(ScalarTraits<S>::name);
     w.key("transitions"), w.begin_array();
     for (const auto& t : G) {
       w.begin_object();
@@ -96,6 +98,7 @@ template <class S, class R, class W> void achievable_op(Context& c, const R& r, 
   w.end_array();
   w.key("count"), w.unsigned_integer(A.transitions.size());
   w.key("exact"), w.boolean(A.exact);
+  w.key("scalar"), w.string(ScalarTraits<S>::name);
   w.end_object();
 }
 

@@ -43,17 +43,60 @@ template <class S, class R, class W> void answer_op(Context& c, std::string_view
   else if (op == "compare") {
     if constexpr (std::is_same_v<R, JsonRequest>) compare_op<S>(c, r, w);
     else throw NotFast();  // its rows are arrays of arrays: the JSON tree reads them
-  } else
-    throw Error("unknown_op", "unknown op '" + std::string(op) +
-                                  "' (modes, transitions, achievable, domain, flow, reset, guard, simulate, check, compare)");
+  }
 }
 
-template <class R, class W> void answer_op(Context& c, std::string_view op, std::string_view scalar, const R& r, W& w) {
+/// The fields each op reads (docs/protocol.md §4), besides "op", "id" and "scalar" (unknown_op).
+std::string_view fields_of(std::string_view op) {
+  static const std::pair<std::string_view, std::string_view> fields[] = {
+      {"check", ""},
+      {"modes", ""},
+      {"transitions", ""},
+      {"achievable", "u t"},
+      {"domain", "mode q qd"},
+      {"flow", "mode q qd u t slip"},
+      {"reset", "from to q qd slip"},
+      {"guard", "mode q qd u t max_trend_order"},
+      {"simulate", "mode q qd u t until tol max_step output_step samples max_events trajectory drift zeno_width zeno"},
+      {"compare", "csv rows columns mode u t gap_tol vel_tol tol trajectory"}};
+  for (const auto& [name, list] : fields)
+    if (name == op) return list;
+  throw Error("unknown_op", "unknown op '" + std::string(op) +
+                                "' (modes, transitions, achievable, domain, flow, reset, guard, simulate, check, compare)");
+}
+
+/// A field the op does not read is a usage error: a misspelt "uu" must not leave u at zero.
+template <class R> void check_fields(std::string_view op, const R& r) {
+  const std::string_view list = fields_of(op);
+  r.for_each_key([&](std::string_view key) {
+    if (key == "op" || key == "id" || key == "scalar") return;
+    for (std::size_t at = 0; at <= list.size();) {
+      const std::size_t end = std::min(list.find(' ', at), list.size());
+      if (list.substr(at, end - at) == key) return;
+      at = end + 1;
+    }
+    if constexpr (std::is_same_v<R, FastRequest>) throw NotFast();  // the general way words the error
+    throw Error("usage", "unknown field \"" + std::string(key) + "\" for op " + std::string(op) + " (it reads: op, id, scalar" +
+                             (list.empty() ? std::string() : ", " + std::string(list)) + ")");
+  });
+}
+
+/// "auto" (the default): rational for the set-valued ops of a polyhedral model, which are then exact,
+/// double otherwise.
+std::string_view resolve(std::string_view scalar, std::string_view op, const ModelSpec& spec) {
+  if (scalar != "auto") return scalar;
+  const bool set_valued = op == "modes" || op == "transitions" || op == "achievable";
+  return set_valued && spec.polyhedral() ? "rational" : "double";
+}
+
+template <class R, class W> void answer_op(Context& c, std::string_view op, std::string_view requested, const R& r, W& w) {
+  check_fields(op, r);
+  const std::string_view scalar = resolve(requested, op, c.spec);
   if (scalar == "double") answer_op<double>(c, op, r, w);
   else if (scalar == "mp50") answer_op<mp50>(c, op, r, w);
   else if (scalar == "mp100") answer_op<mp100>(c, op, r, w);
   else if (scalar == "rational") answer_op<rational>(c, op, r, w);
-  else throw Error("usage", "unknown scalar '" + std::string(scalar) + "' (double, mp50, mp100, rational)");
+  else throw Error("usage", "unknown scalar '" + std::string(scalar) + "' (auto, double, mp50, mp100, rational)");
 }
 
 json error(const std::string& code, const std::string& message) {
@@ -78,7 +121,7 @@ void Oracle::write(const nlohmann::json& request, AnswerWriter& w) {
     RBHD_THROW_UNLESS(request.is_object(), "parse_error", "a request is a JSON object");
     RBHD_THROW_UNLESS(request.contains("op") && request["op"].is_string(), "unknown_op", "the request needs \"op\"");
     const std::string op = request["op"].get<std::string>();
-    const std::string scalar = request.value("scalar", std::string("double"));
+    const std::string scalar = request.value("scalar", std::string("auto"));
     oracle::answer_op(*impl_, op, scalar, oracle::JsonRequest(request), w);
   } catch (const Error&) {
     throw;

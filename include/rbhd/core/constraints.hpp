@@ -105,8 +105,8 @@ class ConstraintSet {
   /// {i ∈ K : α(i) ∈ N} — every constraint whose normal is in N.
   Mode over_normals(Mode N) const;
 
-  /// The chapter's label: names concatenated in declaration order when every name is one character
-  /// ("12"), otherwise joined with ","; the empty mode is "0" (or "{}" if a constraint is named "0").
+  /// The chapter's label when every name is one character and none is "0": names concatenated in
+  /// declaration order ("12"), the empty mode "0"; otherwise the set in braces: "{BL,BLt}", "{}".
   std::string label(Mode I) const;
   /// Names of I in declaration order.
   std::vector<std::string> names(Mode I) const;

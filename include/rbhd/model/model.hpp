@@ -90,10 +90,10 @@ template <class S> struct Snapshot {
   Vec<S> Adot_qd;    ///< Ȧ qd, |K|
   Vec<S> gap;        ///< a_{α(k)}(q), |K|
   Vec<S> mu;         ///< μ_k, |K|
+  Vec<S> u;  ///< the input at this snapshot, the one `along` is evaluated with
   /// For models that vary along the flow and can evaluate themselves on jets (LagrangianModel):
   /// `along(t, u, q, qd)` as in LagrangianModel::along, with this snapshot's input `u`. Empty
   /// otherwise; the guard then reads trends at order 0 only. It refers to the model.
-  Vec<S> u;
   std::function<ModelJet<S>(const S&, const Vec<S>&, const std::vector<Vec<S>>&, const std::vector<Vec<S>>&)> along;
 
   ZeroFloor<S> floor;  ///< zero for a user's input; the run's scales inside an execution

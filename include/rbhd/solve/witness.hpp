@@ -33,7 +33,7 @@ template <class S> struct SearchedModes {
 };
 
 namespace detail {
-/// The k-th point of the Halton sequence in [lo, hi] (bases 2, 3, 5, …).
+/// The k-th point of the Halton sequence, in [0, 1) (base: the dimension-th prime, 2, 3, 5, …).
 inline double halton(int k, int dimension) {
   static const int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
   const int b = primes[dimension % 12];
