@@ -81,7 +81,7 @@ rbhd_cli_test(simulate_outside "simulate ${chapter} --mode 1 --q 0,0 --qd 0,0 --
 # step_failure and instantaneous_cycle; --zeno continue; --progress.
 set(rocking "${PROJECT_SOURCE_DIR}/examples/models/rocking_block.json --mode L,Lt --q 0,1.0449208736014398,0.1 --qd 0,0,0 --until 3")
 rbhd_cli_test(simulate_zeno "simulate ${rocking}" "-DSTDOUT_MATCH=^.*zeno at t = .*t∞ ∈ \\[1\\.47349")
-rbhd_cli_test(simulate_zeno_continue "simulate ${rocking} --zeno continue" "-DSTDOUT_MATCH=zeno_limit.*reached_time at t = 3.0 in mode L,Lt,R,Rt")
+rbhd_cli_test(simulate_zeno_continue "simulate ${rocking} --zeno continue" "-DSTDOUT_MATCH=zeno_limit.*reached_time at t = 3.0 in mode {L,Lt,R,Rt}")
 rbhd_cli_test(simulate_step_failure "simulate ${chapter} --mode {} --q 0,0 --qd 1,0 --u 0,-10 --until 20 --max-events 2" -DEXPECT_RC=1
               "-DSTDOUT_MATCH=step_failure at t = 1.0")
 rbhd_cli_test(simulate_bad_zeno "simulate ${rocking} --zeno maybe" -DEXPECT_RC=2)

@@ -106,7 +106,7 @@ TYPED_TEST(Friction, CornerComesToRestSticking) {
   const S m = v<S>("3/2");
   const PolyhedralModel<S> model(K, isotropic<S>(m), C, Vec<S>(Vec<S>::Zero(4)), mu);
   const auto g = guard(model, Mode(), state<S>({"0", "0"}, {"-1", "-1"}));
-  ASSERT_EQ(described<S>(K, g), L{"f,ft,w,wt"});
+  ASSERT_EQ(described<S>(K, g), L{"{f,ft,w,wt}"});
   const auto& c = g.admissible[0];
   EXPECT_TRUE(c.motion_unique);
   EXPECT_FALSE(c.force_unique);
@@ -117,7 +117,7 @@ TYPED_TEST(Friction, CornerComesToRestSticking) {
   for (Eigen::Index i = 0; i < U.size(); ++i) EXPECT_GE(U[i], S(0));
   // At rest, pushed into the corner: the same mode, q̈ = 0, forces non-unique.
   const auto rest = guard(model, g.admissible[0].mode, state<S>({"0", "0"}, {"0", "0"}), input<S>({"-1", "-2"}));
-  ASSERT_EQ(described<S>(K, rest), L{"f,ft,w,wt"});
+  ASSERT_EQ(described<S>(K, rest), L{"{f,ft,w,wt}"});
   EXPECT_TRUE(rest.stays);
   EXPECT_FALSE(rest.admissible[0].force_unique);
 }

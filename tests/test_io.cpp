@@ -123,7 +123,8 @@ TEST(ModelFile, BadInputGivesCodedErrorsAndTheStreamGoesOn) {
   EXPECT_EQ(a["error"]["code"], "model_invalid");
   const json c = bad.answer_line(R"({"op":"check"})");  // no box: only q = 0 is sampled, where M = 0
   EXPECT_EQ(c["valid"], false);
-  EXPECT_EQ(c["problems"][0]["message"], "mass matrix is not symmetric positive definite at q = (0)");
+  EXPECT_EQ(c["problems"][0]["message"],
+            "the mass matrix M(q) is not positive definite: pivot 1 of its elimination (leading minor 1 / leading minor 0) is 0 at q = (0)");
   // Transcendental functions in rational name the scalar to use.
   Oracle arm(load_model(model_path("two_link_arm.json")));
   EXPECT_EQ(arm.answer_line(R"({"op":"flow","scalar":"rational","mode":[],"q":[0,1],"qd":[0,0]})")["error"]["code"], "not_exact");
@@ -267,9 +268,9 @@ TEST(ExpressionModel, ModesOfNonlinearGapsByWitnessSearch) {
     for (const auto& m : a["modes"]) r.push_back(m["label"].get<std::string>());
     return r;
   };
-  EXPECT_EQ(labels_of("bar.json"), (std::vector<std::string>{"0", "left", "right", "left,right"}));
-  EXPECT_EQ(labels_of("pendulum_wall.json"), (std::vector<std::string>{"0", "wall"}));
-  EXPECT_EQ(labels_of("two_link_arm.json"), (std::vector<std::string>{"0", "wall", "wall,along"}));
+  EXPECT_EQ(labels_of("bar.json"), (std::vector<std::string>{"{}", "{left}", "{right}", "{left,right}"}));
+  EXPECT_EQ(labels_of("pendulum_wall.json"), (std::vector<std::string>{"{}", "{wall}"}));
+  EXPECT_EQ(labels_of("two_link_arm.json"), (std::vector<std::string>{"{}", "{wall}", "{wall,along}"}));
   // The witness of the bar resting on both ends touches both: y = l sin θ = −l sin θ, so θ = 0, y = 0.
   Oracle bar(load_model(model_path("bar.json")));
   const json m = bar.answer_line(R"({"op":"modes","scalar":"mp50"})");

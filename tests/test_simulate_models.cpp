@@ -51,7 +51,7 @@ TYPED_TEST(SimulateBodies, BallDrop) {
   const S g = v<S>("9.81");
   const auto r = run<S>("ball.json", {}, {vs<S>({S(0), S(1)}), vs<S>({v<S>("1/2"), S(0)})}, {}, S(1));
   ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
-  ASSERT_EQ(sequence("ball.json", r), std::vector<std::string>{"0>ground"});
+  ASSERT_EQ(sequence("ball.json", r), std::vector<std::string>{"{}>{ground}"});
   const S t = sqrt(S(S(2) / g));
   EXPECT_TRUE(close(r.events[0].t, t));
   EXPECT_TRUE(close(r.events[0].qd_minus, vs<S>({v<S>("1/2"), S(-g * t)})));
@@ -65,7 +65,7 @@ TYPED_TEST(SimulateBodies, BarFlat) {
   using std::sqrt;
   const auto r = run<S>("bar.json", {}, {vs<S>({S(0), S(1), S(0)}), vs<S>({S(0), S(0), S(0)})}, {}, S(1));
   ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
-  ASSERT_EQ(sequence("bar.json", r), std::vector<std::string>{"0>left,right"});
+  ASSERT_EQ(sequence("bar.json", r), std::vector<std::string>{"{}>{left,right}"});
   EXPECT_EQ(r.events[0].kind, Case::impulsive);
   EXPECT_TRUE(close(r.events[0].t, S(sqrt(S(S(2) / v<S>("9.81"))))));
   EXPECT_TRUE(close(r.events[0].qd_plus, vs<S>({S(0), S(0), S(0)})));
@@ -82,7 +82,7 @@ TYPED_TEST(SimulateBodies, BarTilted) {
   const S g = v<S>("9.81"), l = v<S>("1/2"), theta = v<S>("0.3");
   const auto r = run<S>("bar.json", {}, {vs<S>({S(0), S(1), theta}), vs<S>({S(0), S(0), S(0)})}, {}, v<S>("1.5"));
   ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
-  ASSERT_EQ(sequence("bar.json", r), (std::vector<std::string>{"0>left", "left>left,right"}));
+  ASSERT_EQ(sequence("bar.json", r), (std::vector<std::string>{"{}>{left}", "{left}>{left,right}"}));
   const S t = sqrt(S(S(2) * (S(1) - l * sin(theta)) / g)), vel = g * t, c = cos(theta), d = S(1) + S(3) * c * c;
   EXPECT_TRUE(close(r.events[0].t, t));
   EXPECT_TRUE(close(r.events[0].qd_plus, vs<S>({S(0), S(-S(3) * c * c * vel / d), S(-S(3) * c * vel / (l * d))})));
@@ -97,7 +97,7 @@ TYPED_TEST(SimulateBodies, FloorSlipToStick) {
   const auto r = run<S>("floor_friction.json", {"floor"}, {vs<S>({S(0), S(0)}), vs<S>({S(3), S(0)})},
                         constant(vs<S>({S(0), S(-10)})), S(1));
   ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
-  ASSERT_EQ(sequence("floor_friction.json", r), std::vector<std::string>{"floor>floor,slide"});
+  ASSERT_EQ(sequence("floor_friction.json", r), std::vector<std::string>{"{floor}>{floor,slide}"});
   EXPECT_EQ(r.events[0].cause, EventCause::slip_to_stick);
   EXPECT_TRUE(close(r.events[0].t, v<S>("0.6")));
   EXPECT_TRUE(close(r.events[0].q, vs<S>({v<S>("0.9"), S(0)})));
@@ -110,7 +110,7 @@ TYPED_TEST(SimulateBodies, FloorStickToSlip) {
   const InputFunction<S> u = [](const S& t) { return vs<S>({t, S(-10)}); };
   const auto r = run<S>("floor_friction.json", {"floor", "slide"}, {vs<S>({S(0), S(0)}), vs<S>({S(0), S(0)})}, u, S(6));
   ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
-  ASSERT_EQ(sequence("floor_friction.json", r), std::vector<std::string>{"floor,slide>floor"});
+  ASSERT_EQ(sequence("floor_friction.json", r), std::vector<std::string>{"{floor,slide}>{floor}"});
   EXPECT_EQ(r.events[0].cause, EventCause::stick_to_slip);
   EXPECT_TRUE(close(r.events[0].t, S(5)));
   EXPECT_EQ(r.events[0].slip.at(1), 1);
@@ -140,7 +140,7 @@ TYPED_TEST(SimulateBodies, OscillatorChainAndConvergence) {
   using std::sqrt;
   const auto r = oscillator<S>(S(0));
   ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
-  ASSERT_EQ(sequence("oscillator_wall.json", r), (std::vector<std::string>{"0>wall", "wall>0"}));
+  ASSERT_EQ(sequence("oscillator_wall.json", r), (std::vector<std::string>{"{}>{wall}", "{wall}>{}"}));
   EXPECT_EQ(r.events[1].t, r.events[0].t);
   // A nonlinear flow, integrated at the default tol (= tolerance<S>()): its errors are a small multiple of it.
   EXPECT_TRUE(close(r.events[0].qd_minus, vs<S>({S(sqrt(S(3)))}), S(100) * tolerance<S>()));
@@ -162,7 +162,7 @@ TYPED_TEST(SimulateBodies, RockingBlockIsZeno) {
   for (std::size_t i = 0; i < r.events.size(); ++i) {
     const auto& e = r.events[i];
     EXPECT_EQ(e.kind, Case::impulsive);
-    EXPECT_EQ(spec_label(e.to), i % 2 == 0 ? "R,Rt" : "L,Lt");
+    EXPECT_EQ(spec_label(e.to), i % 2 == 0 ? "{R,Rt}" : "{L,Lt}");
     EXPECT_TRUE(close(S(e.qd_plus[2] / e.qd_minus[2]), v<S>("0.7"))) << "impact " << i;
   }
   const auto& last = r.events.back();
@@ -219,7 +219,7 @@ TEST(SimulateZeno, ContinuesAtRest) {
   ASSERT_NE(limit, r.events.end());
   EXPECT_GE(limit->t, r.accumulation->lower);
   EXPECT_LE(limit->t, r.accumulation->upper);
-  EXPECT_EQ(spec_label(r.mode), "L,Lt,R,Rt");
+  EXPECT_EQ(spec_label(r.mode), "{L,Lt,R,Rt}");
   EXPECT_EQ(r.t, S(3));
   EXPECT_TRUE(close(r.x.qd, vs<S>({S(0), S(0), S(0)})));
   EXPECT_TRUE(close(r.x.q[2], S(0)));
@@ -244,7 +244,7 @@ TYPED_TEST(SimulateBodies, BarTiltedAtEveryTolerance) {
     o.tol = tol;
     const auto r = run<S>("bar.json", {}, x0, {}, S(1), o);
     ASSERT_EQ(r.status, SimulationStatus::reached_time) << "tol " << to_string(tol) << ": " << r.message;
-    ASSERT_EQ(sequence("bar.json", r), (std::vector<std::string>{"0>left", "left>left,right"})) << "tol " << to_string(tol);
+    ASSERT_EQ(sequence("bar.json", r), (std::vector<std::string>{"{}>{left}", "{left}>{left,right}"})) << "tol " << to_string(tol);
     const S bound = tol == S(0) ? v<S>(is_double ? "2e-15" : "1e-45") : S(S(1000) * tol);
     EXPECT_LE(abs_value(S(r.events[0].t - t1)), bound * t1) << "tol " << to_string(tol) << ": t₁ = " << to_string(r.events[0].t);
     EXPECT_LE(abs_value(S(r.events[1].t - t2)), bound * t2) << "tol " << to_string(tol) << ": t₂ = " << to_string(r.events[1].t);

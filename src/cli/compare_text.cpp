@@ -1,6 +1,6 @@
 // The report of `rbhd compare` for people (docs/protocol.md §3 compare): one line per field of the
 // JSON answer, in the chapter's notation (modes by label, qd⁻ / qd⁺, the reset (9)).
-#include "rbhd/core/constraints.hpp"
+#include "cli/text.hpp"
 
 #include <nlohmann/json.hpp>
 

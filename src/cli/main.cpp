@@ -1,11 +1,13 @@
 // rbhd — the command line (docs/protocol.md §3): `rbhd <command> MODEL.json [options]`.
 // Every command builds one oracle request (docs/protocol.md §4) and prints its answer, as text for
-// people (the chapter's notation: modes as "12", Γ as pairs) or, with --json, the JSON line.
+// people (the chapter's notation, src/cli/text.cpp) or, with --json, the JSON line.
+#include "cli/text.hpp"
 #include "rbhd/io/oracle.hpp"
 #include "rbhd/io/plot.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <unistd.h>
 #include <iostream>
@@ -14,154 +16,15 @@
 using json = nlohmann::json;
 
 namespace rbhd {
-void print_compare(std::ostream& o, const json& answer, const ConstraintSet& K);  // src/cli/compare_text.cpp
 int run_scenarios(const std::string& action, const std::vector<std::string>& args, bool as_json);  // src/cli/scenarios.cpp
 }
 
 namespace {
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> r;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) r.push_back(item);
-  return r;
-}
-
-/// A mode as people write it: names comma-separated, optionally in braces ("BL,BLt", "{BL,BLt}"),
-/// "{}" for the empty mode; in the chapter's notation (every name one character, none "0") also
-/// concatenated ("12") and "0" for the empty mode. Returns the constraint names (usage error otherwise).
-json mode_names(const rbhd::ConstraintSet& K, const std::string& option, std::string s) {
-  if (s.size() >= 2 && s.front() == '{' && s.back() == '}') s = s.substr(1, s.size() - 2);
-  bool chapter = true;
-  for (std::size_t i = 0; i < K.size(); ++i) chapter = chapter && K[i].name.size() == 1 && K[i].name != "0";
-  json a = json::array();
-  if (s.empty() || (chapter && s == "0")) return a;
-  const auto known = [&](const std::string& n) {
-    for (std::size_t i = 0; i < K.size(); ++i)
-      if (K[i].name == n) return true;
-    return false;
-  };
-  for (const auto& n : split(s)) {
-    if (known(n)) {
-      a.push_back(n);
-      continue;
-    }
-    bool letters = chapter && !n.empty();
-    for (char c : n) letters = letters && known(std::string(1, c));
-    if (!letters) {
-      std::string names;
-      for (std::size_t i = 0; i < K.size(); ++i) names += (i ? ", " : "") + K[i].name;
-      throw rbhd::Error("usage", option + " " + s + ": '" + n + "' is not a constraint (" + names +
-                                     "); write a mode as names comma-separated, e.g. " + K[0].name + (K.size() > 1 ? "," + K[1].name : "") +
-                                     ", and {} for the empty mode" + (chapter ? " (or, as the chapter does, concatenated, and 0)" : ""));
-    }
-    for (char c : n) a.push_back(std::string(1, c));
-  }
-  return a;
-}
-
 json numbers(const std::string& s) {
   json a = json::array();
-  for (const auto& n : split(s)) a.push_back(n);  // strings: exact in rational
+  for (const auto& n : rbhd::cli::split(s)) a.push_back(n);  // strings: exact in rational
   return a;
-}
-
-std::string label(const rbhd::ConstraintSet& K, const json& names) {
-  std::vector<std::string> n = names.get<std::vector<std::string>>();
-  return K.label(K.mode(n));
-}
-
-/// A set of constraints (a scope) in braces: "{12}", "{BL,BLt}", "{}".
-std::string set_label(const rbhd::ConstraintSet& K, const json& names) {
-  if (names.empty()) return "{}";
-  const std::string l = label(K, names);
-  return l.front() == '{' ? l : "{" + l + "}";
-}
-
-std::string vec_text(const json& a) {
-  std::string s = "(";
-  for (std::size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + (a[i].is_string() ? a[i].get<std::string>() : a[i].dump());
-  return s + ")";
-}
-
-std::string map_text(const json& o) {
-  std::string s;
-  for (const auto& [k, v] : o.items()) s += (s.empty() ? "" : ", ") + k + " = " + (v.is_string() ? v.get<std::string>() : v.dump());
-  return s.empty() ? "—" : s;
-}
-
-/// The answer for people, in the chapter's notation.
-void print_text(const std::string& op, const json& a, const rbhd::ConstraintSet& K, bool polyhedral) {
-  std::ostream& o = std::cout;
-  if (op == "modes") {
-    o << "𝒥 = {";
-    for (std::size_t i = 0; i < a["modes"].size(); ++i) o << (i ? ", " : "") << a["modes"][i]["label"].get<std::string>();
-    o << "}  (" << a["count"] << " modes" << (a["exact"].get<bool>() ? ", exact" : "") << ", in " << a["scalar"].get<std::string>() << ")\n";
-    for (const auto& m : a["modes"]) o << "  " << m["label"].get<std::string>() << ": witness q = " << vec_text(m["witness"]["q"]) << "\n";
-    for (const auto& e : a["excluded"])
-      o << "  excluded: " << label(K, e["normals"])
-        << (e.contains("farkas") ? " (Farkas y = " + vec_text(e["farkas"]) + ")" : " (" + e["reason"].get<std::string>() + ")") << "\n";
-  } else if (op == "transitions" || op == "achievable") {
-    const json& list = a[op == "transitions" ? "transitions" : "achievable"];
-    o << (op == "transitions" ? "Γ" : "Γ̃") << " (" << a["count"] << " transitions"
-      << (polyhedral ? "" : op == "transitions" ? ", from the modes' witness search" : ", a lower bound from a witness search")
-      << ", in " << a["scalar"].get<std::string>() << "):\n";
-    for (const auto& t : list) {
-      o << "  " << label(K, t["from"]) << " → " << label(K, t["to"]);
-      if (t.contains("case"))
-        o << "  " << t["case"].get<std::string>() << ", witness q = " << vec_text(t["witness"]["q"])
-          << ", qd = " << vec_text(t["witness"]["qd"]);
-      o << "\n";
-    }
-  } else if (op == "domain") {
-    o << (a["in_domain"].get<bool>() ? "in the domain\n" : "not in the domain:\n");
-    for (const auto& v : a["violations"])
-      o << "  " << v["kind"].get<std::string>() << " of " << v["constraint"].get<std::string>() << " = "
-        << (v["value"].is_string() ? v["value"].get<std::string>() : v["value"].dump()) << "\n";
-  } else if (op == "flow") {
-    o << "q̈ = " << vec_text(a["qdd"]) << "\nλ: " << map_text(a["lambda"]) << "\nU(λ): " << map_text(a["U"])
-      << "\nslip: " << map_text(a["slip"]) << "\nmotion unique: " << a["motion_unique"] << ", force unique: " << a["force_unique"] << "\n";
-  } else if (op == "reset") {
-    o << "q = " << vec_text(a["q"]) << "\nqd⁺ = " << vec_text(a["qd"]) << "\nP̂: " << map_text(a["impulse"])
-      << "\nmotion unique: " << a["motion_unique"] << ", force unique: " << a["force_unique"] << "\n";
-  } else if (op == "guard") {
-    const bool iv = a["case"] == "impulsive";
-    o << a["case"].get<std::string>() << ", scope " << set_label(K, a["scope"]) << "\nadmissible ("
-      << a["admissible"].size() << "):\n";
-    for (const auto& c : a["admissible"])
-      o << "  " << label(K, c["mode"]) << (c["slip"].empty() ? "" : " slip " + map_text(c["slip"])) << ": "
-        << (iv ? "P̂: " : "λ: ") << map_text(c[iv ? "impulse" : "lambda"]) << (iv ? ", qd⁺ = " : ", q̈ = ")
-        << vec_text(c[iv ? "qd_plus" : "qdd"]) << (c["force_unique"].get<bool>() ? "" : " (force not unique)") << "\n";
-    if (a["admissible"].empty()) o << "  none: no admissible mode (inconsistent)\n";
-    o << "stays: " << (a["stays"].get<bool>() ? "yes" : "no") << ", outlet: " << (a["outlet"].get<bool>() ? "yes" : "no") << "\n";
-    const int order = a["trend_order"].get<int>();
-    if (order > 0 || !a["trend_decided"].get<bool>())
-      o << "trends read to order " << order
-        << (a["trend_decided"].get<bool>() ? "" : "; still zero there, so the answer is provisional") << "\n";
-  } else if (op == "simulate") {
-    const auto text = [](const json& x) { return x.is_string() ? x.get<std::string>() : x.dump(); };
-    for (const auto& e : a["events"]) {
-      o << "t = " << text(e["t"]) << ", j = " << e["j"] << ": " << label(K, e["from"]) << " → " << label(K, e["to"]) << "  "
-        << e["cause"].get<std::string>() << (e["constraint"].is_null() ? "" : " of " + e["constraint"].get<std::string>()) << " ("
-        << e["case"].get<std::string>() << ")\n    q = " << vec_text(e["q"]) << ", qd⁻ = " << vec_text(e["qd_minus"])
-        << ", qd⁺ = " << vec_text(e["qd_plus"]);
-      if (!e["impulse"].empty()) o << ", P̂: " << map_text(e["impulse"]);
-      o << "\n";
-    }
-    const json& f = a["final"];
-    o << a["status"].get<std::string>() << " at t = " << text(f["t"]) << " in mode " << label(K, f["mode"]) << ": q = "
-      << vec_text(f["q"]) << ", qd = " << vec_text(f["qd"]) << "\n";
-    if (!a["message"].get<std::string>().empty()) o << "  " << a["message"].get<std::string>() << "\n";
-    if (!a["accumulation_time"].is_null()) o << "  accumulation time ≈ " << text(a["accumulation_time"]) << "\n";
-    if (a.contains("accumulation") && !a["accumulation"].is_null())
-      o << "  t∞ ∈ [" << text(a["accumulation"]["lower"]) << ", " << text(a["accumulation"]["upper"]) << "]\n";
-    o << "  " << a["stats"]["steps"] << " steps, " << a["stats"]["evaluations"] << " evaluations, " << a["events"].size() << " events\n";
-  } else if (op == "check") {
-    o << (a["valid"].get<bool>() ? "valid" : "invalid") << (a["polyhedral"].get<bool>() ? " (polyhedral: exact answers)" : "") << "\n";
-    for (const auto& p : a["problems"]) o << "  " << p["code"].get<std::string>() << ": " << p["message"].get<std::string>() << "\n";
-    for (const auto& p : a["warnings"]) o << "  warning: " << p["message"].get<std::string>() << "\n";
-  }
 }
 
 }  // namespace
@@ -190,6 +53,13 @@ int main(int argc, char** argv) {
     c->add_option("--u", u, "input, comma-separated");
     c->add_option("--t", t, "time");
   };
+  // Only the command asked for is set up (most of a short run's start-up would otherwise be CLI11
+  // building all twelve); every one for --help, a misspelt command or none.
+  const std::string first = argc > 1 ? argv[1] : "";
+  static const char* const commands[] = {"modes", "transitions", "check", "query", "achievable", "domain", "flow", "guard",
+                                         "reset", "simulate", "compare", "scenarios"};
+  const bool known = std::find(std::begin(commands), std::end(commands), first) != std::end(commands);
+  const auto want = [&](const char* name) { return !known || first == name; };
   // What each command answers, with an example (docs/protocol.md §3).
   const std::pair<const char*, const char*> whole[] = {
       {"modes", "the modes 𝒥 (1): the sets of constraints that can be active at once, each with a witness q, and a "
@@ -199,67 +69,79 @@ int main(int argc, char** argv) {
                 "invalid.\n  e.g. rbhd check examples/models/bar.json"},
       {"query", "answers JSON-lines requests from stdin, one answer line per request line (docs/protocol.md §4).\n"
                 "  e.g. echo '{\"op\":\"modes\"}' | rbhd query examples/models/chapter.json"}};
-  for (const auto& [name, what] : whole) common(app.add_subcommand(name, what));
-  auto* ach = app.add_subcommand("achievable", "Γ̃: the transitions of Γ some state takes under the input u, each with a witness "
-                                               "state.\n  e.g. rbhd achievable examples/models/chapter.json --u 0,-10");
-  common(ach), input(ach);
+  for (const auto& [name, what] : whole)
+    if (want(name)) common(app.add_subcommand(name, what));
+  if (want("achievable")) {
+    auto* ach = app.add_subcommand("achievable", "Γ̃: the transitions of Γ some state takes under the input u, each with a "
+                                                 "witness state.\n  e.g. rbhd achievable examples/models/chapter.json --u 0,-10");
+    common(ach), input(ach);
+  }
   const char* mode_help = "the mode: constraint names comma-separated (BL,BLt, or {BL,BLt}, which the shell passes as BL BLt), "
                           "{} for the empty mode; in the chapter's notation (one-character names) also 12 and 0";
   const std::pair<const char*, const char*> at_state[] = {
       {"domain", "whether (q, qd) is in the domain D_I (3), and each condition that fails.\n"
                  "  e.g. rbhd domain examples/models/chapter.json --mode 1 --q 0,0 --qd 0,1"},
       {"flow", "the flow F_I (4): q̈ and the contact forces λ of mode I at (q, qd) under u.\n"
-               "  e.g. rbhd flow examples/models/chapter.json --mode 1 --q 0,0 --qd 1,0 --u 0,-10"},
+               "  e.g. rbhd flow examples/models/chapter.json --mode 1 --q 0,1 --qd 1,0 --u 0,10"},
       {"guard", "the guard (5)-(8): the modes the state goes to from mode I, impulsive or not, with P̂ or λ.\n"
                 "  e.g. rbhd guard examples/models/chapter.json --mode 1 --q -1,1 --qd -5,0"}};
   for (const auto& [name, what] : at_state) {
+    if (!want(name)) continue;
     auto* c = app.add_subcommand(name, what);
     common(c), state(c), c->add_option("--mode", mode, mode_help)->required();
     if (std::string(name) != "domain") input(c);
   }
-  auto* rst = app.add_subcommand("reset", "the reset R_{I,J} (9): the post-impact velocity qd⁺ and the impulse P̂ into mode J.\n"
-                                          "  e.g. rbhd reset examples/models/chapter.json --from 1 --to 4 --q -1,1 --qd -5,0");
-  common(rst), state(rst);
-  rst->add_option("--from", from, std::string("the mode before the impact; ") + mode_help)->required();
-  rst->add_option("--to", to, "the mode after it, as --from")->required();
+  if (want("reset")) {
+    auto* rst = app.add_subcommand("reset", "the reset R_{I,J} (9): the post-impact velocity qd⁺ and the impulse P̂ into mode "
+                                            "J.\n  e.g. rbhd reset examples/models/chapter.json --from 1 --to 4 --q -1,1 --qd -5,0");
+    common(rst), state(rst);
+    rst->add_option("--from", from, std::string("the mode before the impact; ") + mode_help)->required();
+    rst->add_option("--to", to, "the mode after it, as --from")->required();
+  }
   std::string until, tol, max_step, output_step, csv, svg, zeno;
   std::size_t max_events = 0;
   bool progress = false;
-  auto* sim = app.add_subcommand("simulate", "the hybrid execution from (mode, q, qd) until --until: its events, arcs and final "
-                                             "state.\n  e.g. rbhd simulate examples/models/chapter.json --mode {} --q 0,0 --qd 1,0 "
-                                             "--u 0,-10 --until 20");
-  common(sim), state(sim), input(sim);
-  sim->add_option("--mode", mode, std::string("the initial mode: ") + mode_help)->required();
-  sim->add_option("--until", until, "final time")->required();
-  sim->add_option("--tol", tol, "integration tolerance (default 1e-14 double, 1e-47 mp50, 1e-97 mp100)");
-  sim->add_option("--zeno", zeno, "at accumulating impacts: stop (default) or continue past t∞ from the limit")
-      ->check(CLI::IsMember({"stop", "continue"}));
-  sim->add_flag("--progress", progress, "print the time reached and the events so far to stderr (default when stderr is a terminal)");
-  sim->add_option("--max-step", max_step, "largest integration step");
-  sim->add_option("--max-events", max_events, "stop with step_failure after this many events (default 100000)");
-  sim->add_option("--output-step", output_step, "spacing of the dense output points (--csv, --svg)");
-  sim->add_option("--csv", csv, "write the trajectory (t, j, mode, q, qd, λ, gaps) to this file");
-  sim->add_option("--svg", svg, "draw the execution to this SVG file");
+  if (want("simulate")) {
+    auto* sim = app.add_subcommand("simulate", "the hybrid execution from (mode, q, qd) until --until: its events, arcs and final "
+                                               "state.\n  e.g. rbhd simulate examples/models/chapter.json --mode {} --q 0,0 --qd 1,0 "
+                                               "--u 0,-10 --until 20");
+    common(sim), state(sim), input(sim);
+    sim->add_option("--mode", mode, std::string("the initial mode: ") + mode_help)->required();
+    sim->add_option("--until", until, "final time")->required();
+    sim->add_option("--tol", tol, "integration tolerance (default 1e-14 double, 1e-47 mp50, 1e-97 mp100)");
+    sim->add_option("--zeno", zeno, "at accumulating impacts: stop (default) or continue past t∞ from the limit")
+        ->check(CLI::IsMember({"stop", "continue"}));
+    sim->add_flag("--progress", progress, "print the time reached and the events so far to stderr (default when stderr is a terminal)");
+    sim->add_option("--max-step", max_step, "largest integration step");
+    sim->add_option("--max-events", max_events, "stop with step_failure after this many events (default 100000)");
+    sim->add_option("--output-step", output_step, "spacing of the dense output points (--csv, --svg)");
+    sim->add_option("--csv", csv, "write the trajectory (t, j, mode, q, qd, λ, gaps) to this file");
+    sim->add_option("--svg", svg, "draw the execution to this SVG file");
+  }
   std::string candidate, gap_tol, vel_tol, compare_tol;
-  auto* cmp = app.add_subcommand("compare", "another simulator's trajectory (CSV) against rbhd's execution from its first state: "
-                                            "events matched, state error, penetration, energy; exit 1 if they differ.\n"
-                                            "  e.g. rbhd compare examples/models/ball.json ball.csv");
-  common(cmp);
-  cmp->add_option("candidate", candidate, "the candidate trajectory: CSV with columns t, q_<coordinate>…, qd_<coordinate>…")->required();
-  cmp->add_option("--mode", mode, "the candidate's first mode (default: read from its first row); one word: BL,BLt")
-      ->expected(1);  // not more: the candidate file follows
-  cmp->add_option("--u", u, "input, comma-separated");
-  cmp->add_option("--gap-tol", gap_tol, "a gap within this is touching (default 1e-6)");
-  cmp->add_option("--vel-tol", vel_tol, "a velocity within this is zero (default gap-tol / median row spacing)");
-  cmp->add_option("--tol", compare_tol, "agreement tolerance, relative (default 1e-9)");
-  cmp->add_option("--svg", svg, "draw the reference and the candidate overlaid to this SVG file");
+  if (want("compare")) {
+    auto* cmp = app.add_subcommand("compare", "another simulator's trajectory (CSV) against rbhd's execution from its first state: "
+                                              "events matched, state error, penetration, energy; exit 1 if they differ.\n"
+                                              "  e.g. rbhd compare examples/models/ball.json ball.csv");
+    common(cmp);
+    cmp->add_option("candidate", candidate, "the candidate trajectory: CSV with columns t, q_<coordinate>…, qd_<coordinate>…")->required();
+    cmp->add_option("--mode", mode, "the candidate's first mode (default: read from its first row); one word: BL,BLt")
+        ->expected(1);  // not more: the candidate file follows
+    cmp->add_option("--u", u, "input, comma-separated");
+    cmp->add_option("--gap-tol", gap_tol, "a gap within this is touching (default 1e-6)");
+    cmp->add_option("--vel-tol", vel_tol, "a velocity within this is zero (default gap-tol / median row spacing)");
+    cmp->add_option("--tol", compare_tol, "agreement tolerance, relative (default 1e-9)");
+    cmp->add_option("--svg", svg, "draw the reference and the candidate overlaid to this SVG file");
+  }
   std::string scenario_action;
   std::vector<std::string> scenario_args;
-  auto* scen = app.add_subcommand("scenarios", "the reference scenario suite (no model): list [--json], export DIR, check [NAME…]; "
-                                              "check re-runs each and exits 1 if one is not reproduced.\n  e.g. rbhd scenarios list");
-  scen->add_option("action", scenario_action, "list, export or check")->required()->check(CLI::IsMember({"list", "export", "check"}));
-  scen->add_option("args", scenario_args, "export: the directory; check: scenario names (default all)");
-  scen->add_flag("--json", as_json, "list as JSON");
+  if (want("scenarios")) {
+    auto* scen = app.add_subcommand("scenarios", "the reference scenario suite (no model): list [--json], export DIR, check [NAME…]; "
+                                                "check re-runs each and exits 1 if one is not reproduced.\n  e.g. rbhd scenarios list");
+    scen->add_option("action", scenario_action, "list, export or check")->required()->check(CLI::IsMember({"list", "export", "check"}));
+    scen->add_option("args", scenario_args, "export: the directory; check: scenario names (default all)");
+    scen->add_flag("--json", as_json, "list as JSON");
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -306,9 +188,9 @@ int main(int argc, char** argv) {
       for (const auto& x : w) s += (s.empty() ? "" : ",") + x;
       return s;
     };
-    if (!mode.empty()) req["mode"] = mode_names(K, "--mode", words(mode));
-    if (!from.empty()) req["from"] = mode_names(K, "--from", words(from));
-    if (!to.empty()) req["to"] = mode_names(K, "--to", words(to));
+    if (!mode.empty()) req["mode"] = rbhd::cli::mode_names(K, "--mode", words(mode));
+    if (!from.empty()) req["from"] = rbhd::cli::mode_names(K, "--from", words(from));
+    if (!to.empty()) req["to"] = rbhd::cli::mode_names(K, "--to", words(to));
   } catch (const rbhd::Error& e) {
     std::cerr << "rbhd: " << e.code() << ": " << e.what() << "\n";
     return 2;
@@ -366,7 +248,7 @@ int main(int argc, char** argv) {
   if (as_json) {
     std::cout << a.dump() << "\n";
   } else if (a["ok"].get<bool>()) {
-    print_text(op, a, oracle->spec().K, oracle->spec().polyhedral());
+    rbhd::cli::print_text(op, a, oracle->spec().K, oracle->spec().polyhedral());
   } else {
     std::cerr << "rbhd: " << a["error"]["code"].get<std::string>() << ": " << a["error"]["message"].get<std::string>() << "\n";
   }

@@ -76,8 +76,10 @@ template <class R> void check_fields(std::string_view op, const R& r) {
       at = end + 1;
     }
     if constexpr (std::is_same_v<R, FastRequest>) throw NotFast();  // the general way words the error
-    throw Error("usage", "unknown field \"" + std::string(key) + "\" for op " + std::string(op) + " (it reads: op, id, scalar" +
-                             (list.empty() ? std::string() : ", " + std::string(list)) + ")");
+    std::string reads = "op, id, scalar";
+    if (!list.empty()) reads += ", ";
+    for (char c : list) c == ' ' ? reads += ", " : reads += c;
+    throw Error("usage", "unknown field \"" + std::string(key) + "\" for op " + std::string(op) + " (it reads: " + reads + ")");
   });
 }
 

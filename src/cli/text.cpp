@@ -1,0 +1,155 @@
+// The command line's text (docs/protocol.md §3): modes as people write them, read and printed, and
+// every answer printed in the chapter's notation.
+#include "cli/text.hpp"
+
+#include <iostream>
+#include <sstream>
+
+namespace rbhd::cli {
+
+using json = nlohmann::json;
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> r;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) r.push_back(item);
+  return r;
+}
+
+/// A mode as people write it: names comma-separated, optionally in braces ("BL,BLt", "{BL,BLt}"),
+/// "{}" for the empty mode; in the chapter's notation (every name one character, none "0") also
+/// concatenated ("12") and "0" for the empty mode. Returns the constraint names (usage error otherwise).
+json mode_names(const ConstraintSet& K, const std::string& option, std::string s) {
+  if (s.size() >= 2 && s.front() == '{' && s.back() == '}') s = s.substr(1, s.size() - 2);
+  bool chapter = true;
+  for (std::size_t i = 0; i < K.size(); ++i) chapter = chapter && K[i].name.size() == 1 && K[i].name != "0";
+  json a = json::array();
+  if (s.empty() || (chapter && s == "0")) return a;
+  const auto known = [&](const std::string& n) {
+    for (std::size_t i = 0; i < K.size(); ++i)
+      if (K[i].name == n) return true;
+    return false;
+  };
+  for (const auto& n : split(s)) {
+    if (known(n)) {
+      a.push_back(n);
+      continue;
+    }
+    bool letters = chapter && !n.empty();
+    for (char c : n) letters = letters && known(std::string(1, c));
+    if (!letters) {
+      std::string names;
+      for (std::size_t i = 0; i < K.size(); ++i) names += (i ? ", " : "") + K[i].name;
+      throw Error("usage", option + " " + s + ": '" + n + "' is not a constraint (" + names +
+                                     "); write a mode as names comma-separated, e.g. " + K[0].name + (K.size() > 1 ? "," + K[1].name : "") +
+                                     ", and {} for the empty mode" + (chapter ? " (or, as the chapter does, concatenated, and 0)" : ""));
+    }
+    for (char c : n) a.push_back(std::string(1, c));
+  }
+  return a;
+}
+
+namespace {
+
+std::string label(const ConstraintSet& K, const json& names) {
+  std::vector<std::string> n = names.get<std::vector<std::string>>();
+  return K.label(K.mode(n));
+}
+
+/// A set of constraints (a scope) in braces: "{12}", "{BL,BLt}", "{}".
+std::string set_label(const ConstraintSet& K, const json& names) {
+  if (names.empty()) return "{}";
+  const std::string l = label(K, names);
+  return l.front() == '{' ? l : "{" + l + "}";
+}
+
+std::string vec_text(const json& a) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + (a[i].is_string() ? a[i].get<std::string>() : a[i].dump());
+  return s + ")";
+}
+
+std::string map_text(const json& o) {
+  std::string s;
+  for (const auto& [k, v] : o.items()) s += (s.empty() ? "" : ", ") + k + " = " + (v.is_string() ? v.get<std::string>() : v.dump());
+  return s.empty() ? "—" : s;
+}
+
+}  // namespace
+
+/// The answer for people, in the chapter's notation.
+void print_text(const std::string& op, const json& a, const ConstraintSet& K, bool polyhedral) {
+  std::ostream& o = std::cout;
+  if (op == "modes") {
+    o << "𝒥 = {";
+    for (std::size_t i = 0; i < a["modes"].size(); ++i) o << (i ? ", " : "") << a["modes"][i]["label"].get<std::string>();
+    o << "}  (" << a["count"] << " modes" << (a["exact"].get<bool>() ? ", exact" : "") << ", in " << a["scalar"].get<std::string>() << ")\n";
+    for (const auto& m : a["modes"]) o << "  " << m["label"].get<std::string>() << ": witness q = " << vec_text(m["witness"]["q"]) << "\n";
+    for (const auto& e : a["excluded"])
+      o << "  excluded: " << label(K, e["normals"])
+        << (e.contains("farkas") ? " (Farkas y = " + vec_text(e["farkas"]) + ")" : " (" + e["reason"].get<std::string>() + ")") << "\n";
+  } else if (op == "transitions" || op == "achievable") {
+    const json& list = a[op == "transitions" ? "transitions" : "achievable"];
+    o << (op == "transitions" ? "Γ" : "Γ̃") << " (" << a["count"] << " transitions"
+      << (polyhedral ? "" : op == "transitions" ? ", from the modes' witness search" : ", a lower bound from a witness search")
+      << ", in " << a["scalar"].get<std::string>() << "):\n";
+    for (const auto& t : list) {
+      o << "  " << label(K, t["from"]) << " → " << label(K, t["to"]);
+      if (t.contains("case"))
+        o << "  " << t["case"].get<std::string>() << ", witness q = " << vec_text(t["witness"]["q"])
+          << ", qd = " << vec_text(t["witness"]["qd"]);
+      o << "\n";
+    }
+  } else if (op == "domain") {
+    o << (a["in_domain"].get<bool>() ? "in the domain\n" : "not in the domain:\n");
+    for (const auto& v : a["violations"])
+      o << "  " << v["kind"].get<std::string>() << " of " << v["constraint"].get<std::string>() << " = "
+        << (v["value"].is_string() ? v["value"].get<std::string>() : v["value"].dump()) << "\n";
+  } else if (op == "flow") {
+    o << "q̈ = " << vec_text(a["qdd"]) << "\nλ: " << map_text(a["lambda"]) << "\nU(λ): " << map_text(a["U"])
+      << "\nslip: " << map_text(a["slip"]) << "\nmotion unique: " << a["motion_unique"] << ", force unique: " << a["force_unique"] << "\n";
+  } else if (op == "reset") {
+    o << "q = " << vec_text(a["q"]) << "\nqd⁺ = " << vec_text(a["qd"]) << "\nP̂: " << map_text(a["impulse"])
+      << "\nmotion unique: " << a["motion_unique"] << ", force unique: " << a["force_unique"] << "\n";
+  } else if (op == "guard") {
+    const bool iv = a["case"] == "impulsive";
+    o << a["case"].get<std::string>() << ", scope " << set_label(K, a["scope"]) << "\nadmissible ("
+      << a["admissible"].size() << "):\n";
+    for (const auto& c : a["admissible"])
+      o << "  " << label(K, c["mode"]) << (c["slip"].empty() ? "" : " slip " + map_text(c["slip"])) << ": "
+        << (iv ? "P̂: " : "λ: ") << map_text(c[iv ? "impulse" : "lambda"]) << (iv ? ", qd⁺ = " : ", q̈ = ")
+        << vec_text(c[iv ? "qd_plus" : "qdd"]) << (c["force_unique"].get<bool>() ? "" : " (force not unique)") << "\n";
+    if (a["admissible"].empty()) o << "  none: no admissible mode (inconsistent)\n";
+    o << "stays: " << (a["stays"].get<bool>() ? "yes" : "no") << ", outlet: " << (a["outlet"].get<bool>() ? "yes" : "no") << "\n";
+    const int order = a["trend_order"].get<int>();
+    if (order > 0 || !a["trend_decided"].get<bool>())
+      o << "trends read to order " << order
+        << (a["trend_decided"].get<bool>() ? "" : "; still zero there, so the answer is provisional") << "\n";
+  } else if (op == "simulate") {
+    const auto text = [](const json& x) { return x.is_string() ? x.get<std::string>() : x.dump(); };
+    for (const auto& e : a["events"]) {
+      o << "t = " << text(e["t"]) << ", j = " << e["j"] << ": " << label(K, e["from"]) << " → " << label(K, e["to"]) << "  "
+        << e["cause"].get<std::string>() << (e["constraint"].is_null() ? "" : " of " + e["constraint"].get<std::string>()) << " ("
+        << e["case"].get<std::string>() << ")\n    q = " << vec_text(e["q"]) << ", qd⁻ = " << vec_text(e["qd_minus"])
+        << ", qd⁺ = " << vec_text(e["qd_plus"]);
+      if (!e["impulse"].empty()) o << ", P̂: " << map_text(e["impulse"]);
+      o << "\n";
+    }
+    const json& f = a["final"];
+    o << a["status"].get<std::string>() << " at t = " << text(f["t"]) << " in mode " << label(K, f["mode"]) << ": q = "
+      << vec_text(f["q"]) << ", qd = " << vec_text(f["qd"]) << "\n";
+    if (!a["message"].get<std::string>().empty()) o << "  " << a["message"].get<std::string>() << "\n";
+    if (!a["accumulation_time"].is_null()) o << "  accumulation time ≈ " << text(a["accumulation_time"]) << "\n";
+    if (a.contains("accumulation") && !a["accumulation"].is_null())
+      o << "  t∞ ∈ [" << text(a["accumulation"]["lower"]) << ", " << text(a["accumulation"]["upper"]) << "]\n";
+    o << "  " << a["stats"]["steps"] << " steps, " << a["stats"]["evaluations"] << " evaluations, " << a["events"].size() << " events\n";
+  } else if (op == "check") {
+    o << (a["valid"].get<bool>() ? "valid" : "invalid") << (a["polyhedral"].get<bool>() ? " (polyhedral: exact answers)" : "") << "\n";
+    for (const auto& p : a["problems"]) o << "  " << p["code"].get<std::string>() << ": " << p["message"].get<std::string>() << "\n";
+    for (const auto& p : a["warnings"]) o << "  warning: " << p["message"].get<std::string>() << "\n";
+  }
+}
+
+
+}  // namespace rbhd::cli

@@ -1,0 +1,32 @@
+// The command line's text (src/cli/text.cpp, src/cli/compare_text.cpp): modes as people write them,
+// and the answers printed for people in the chapter's notation (docs/protocol.md §3).
+#pragma once
+
+#include "rbhd/core/constraints.hpp"
+#include "rbhd/core/error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace rbhd::cli {
+
+/// The comma-separated items of s.
+std::vector<std::string> split(const std::string& s);
+
+/// A mode as people write it: names comma-separated, optionally in braces ("BL,BLt", "{BL,BLt}"),
+/// "{}" for the empty mode; in the chapter's notation (every name one character, none "0") also
+/// concatenated ("12") and "0" for the empty mode. The constraint names, or a usage error naming `option`.
+nlohmann::json mode_names(const ConstraintSet& K, const std::string& option, std::string s);
+
+/// The answer of `op` for people, in the chapter's notation.
+void print_text(const std::string& op, const nlohmann::json& a, const ConstraintSet& K, bool polyhedral);
+
+}  // namespace rbhd::cli
+
+namespace rbhd {
+/// `rbhd compare`'s report (src/cli/compare_text.cpp).
+void print_compare(std::ostream& o, const nlohmann::json& answer, const ConstraintSet& K);
+}  // namespace rbhd
