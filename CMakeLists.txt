@@ -53,7 +53,8 @@ add_library(rbhd
   src/instantiate_double.cpp
   src/instantiate_mp50.cpp
   src/instantiate_mp100.cpp
-  src/instantiate_rational.cpp)
+  src/instantiate_rational.cpp
+  src/explain.cpp)
 add_library(rbhd::rbhd ALIAS rbhd)
 target_include_directories(rbhd PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -80,7 +81,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/scenarios_embedded.cpp
   COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenarios_embedded.cpp "-DFILES=${rbhd_scenario_files}"
           -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${rbhd_scenario_files} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake VERBATIM)
-add_executable(rbhd_cli src/cli/main.cpp src/cli/compare_text.cpp src/cli/scenarios.cpp ${CMAKE_CURRENT_BINARY_DIR}/scenarios_embedded.cpp)
+add_executable(rbhd_cli src/cli/main.cpp src/cli/compare_text.cpp src/cli/explain_text.cpp src/cli/scenarios.cpp ${CMAKE_CURRENT_BINARY_DIR}/scenarios_embedded.cpp)
 set_target_properties(rbhd_cli PROPERTIES OUTPUT_NAME rbhd)
 target_link_libraries(rbhd_cli PRIVATE rbhd_io CLI11::CLI11)
 target_compile_options(rbhd_cli PRIVATE ${RBHD_WARNINGS})

@@ -6,6 +6,7 @@
 #include "rbhd/model/chapter.hpp"
 #include "rbhd/rbhd.hpp"
 
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -38,9 +39,39 @@ std::string form(const Q& cx, const Q& cy, const char* x = "ux", const char* y =
   return s.empty() ? "0" : s;
 }
 
+/// A condition with its value: "A_4 qd⁺ > 0" at −10 reads "A_4 qd⁺ = -10 is not > 0".
+std::string statement(const Condition<Q>& d) {
+  for (const std::string rel : {" > 0", " ≥ 0"}) {
+    const auto at = d.what.rfind(rel);
+    if (at != std::string::npos && d.value)
+      return d.what.substr(0, at) + " = " + to_string(*d.value) + (d.holds ? "" : " is not") + rel + d.what.substr(at + rel.size());
+  }
+  return (d.holds ? "" : "not: ") + d.what;
+}
+
+/// An admitted candidate's conditions, or the first condition that rules a rejected one out.
+std::string reason(const CandidateExplanation<Q>& c) {
+  std::string s;
+  for (const auto& d : c.conditions) {
+    if (c.admissible != d.holds) continue;
+    s += (s.empty() ? "" : ", ") + statement(d);
+    if (!c.admissible) break;
+  }
+  return s.empty() ? "no condition" : s;
+}
+
+/// One line of reason: which candidate won, and the inequality that ruled out each other one.
+void why_line(const GuardExplanation<Q>& e, const ConstraintSet& K) {
+  std::string won, lost;
+  for (const auto& c : e.candidates)
+    (c.admissible ? won : lost) += std::string((c.admissible ? won : lost).empty() ? "" : "; ") + K.label(c.mode) + ": " + reason(c);
+  std::cout << "    why: " << (won.empty() ? "no candidate admissible" : won) << " — rejected " << (lost.empty() ? "none" : lost) << "\n";
+}
+
 void guard_line(const PolyhedralModel<Q>& model, const char* title, Mode I, const State<Q>& x, const Vec<Q>& u) {
   const ConstraintSet& K = model.constraints();
-  const auto g = guard(model, I, x, Input<Q>{Q(0), u});
+  const GuardExplanation<Q> e = explain_guard(snapshot(model, x, Input<Q>{Q(0), u}), I);
+  const GuardResult<Q>& g = e.result;
   std::cout << "  " << title << "\n    in D_" << K.label(I) << " at q = " << vec_text(x.q) << ", qd = " << vec_text(x.qd)
             << ", u = " << vec_text(u) << ": " << (g.kind == Case::impulsive ? "impulsive" : "non-impulsive")
             << ", scope {" << K.label(g.scope) << "}\n    admissible:";
@@ -49,6 +80,26 @@ void guard_line(const PolyhedralModel<Q>& model, const char* title, Mode I, cons
               << (g.kind == Case::impulsive ? ", qd⁺ = " : ", q̈ = ") << vec_text(c.motion);
   std::cout << "\n    stays in " << K.label(I) << ": " << (g.stays ? "yes" : "no")
             << "; in the outlet G_" << K.label(I) << ": " << (g.outlet ? "yes" : "no") << "\n";
+  why_line(e, K);
+}
+
+/// An erratum of the chapter run side by side: its statement, the state that contradicts it, rbhd's
+/// answer with the explanation, and whether rbhd's answer is the one proofs/chapter_example.md derives.
+bool erratum(const PolyhedralModel<Q>& model, const char* equation, const char* chapter_says, const char* correction, Mode I,
+             const State<Q>& x, const Vec<Q>& u, const std::function<bool(const GuardExplanation<Q>&)>& confirms) {
+  const ConstraintSet& K = model.constraints();
+  const GuardExplanation<Q> e = explain_guard(snapshot(model, x, Input<Q>{Q(0), u}), I);
+  const bool ok = confirms(e);
+  std::cout << "  " << equation << "\n    the chapter: " << chapter_says << "\n    the state: D_" << K.label(I) << " at q = " << vec_text(x.q)
+            << ", qd = " << vec_text(x.qd) << ", u = " << vec_text(u) << "\n    rbhd --explain: "
+            << (e.result.kind == Case::impulsive ? "impulsive" : "non-impulsive") << ", scope {" << K.label(e.result.scope) << "}, next:";
+  for (Mode J : e.result.next) std::cout << " " << K.label(J);
+  std::cout << (e.result.next.empty() ? " none" : "") << "; stays: " << (e.result.stays ? "yes" : "no")
+            << "; outlet: " << (e.result.outlet ? "yes" : "no") << "\n";
+  for (const auto& c : e.candidates)
+    std::cout << "      " << K.label(c.mode) << (c.admissible ? " admissible: " : " rejected: ") << reason(c) << "\n";
+  std::cout << "    so: " << correction << (ok ? "  [checked]" : "  [NOT CONFIRMED]") << "\n";
+  return ok;
 }
 
 }  // namespace
@@ -119,9 +170,36 @@ int main() {
   guard_line(model, "(35)/(39) G_1,14 ≈ ∅, G_1,4: sliding into corner 14", M("1"), {v2(-1, 1), v2(-5, 0)}, zero);
   guard_line(model, "(34) G_1,14 non-impulsive: at rest in corner 14, pushed in", M("1"), {v2(-1, 1), zero}, v2(-2, 3));
   guard_line(model, "(40) G_1,0: pulled off wall 1", M("1"), {v2(Q(1, 2), 1), v2(1, 0)}, v2(0, -1));
-  guard_line(model, "(41) at rest in corner 12, pushed along wall 2: slides onto 2 (G_1,2)", M("1"), {v2(2, 1), zero}, v2(1, -1));
+  guard_line(model, "(41) G_1,0 at rest in corner 12, pulled off both walls", M("1"), {v2(2, 1), zero}, v2(-1, -1));
+  guard_line(model, "G_1,2 (not a numbered equation): at rest in corner 12, pushed along wall 2: slides onto 2", M("1"), {v2(2, 1), zero}, v2(1, -1));
   guard_line(model, "(43) G_12,1: wall 2 releases", M("12"), {v2(2, 1), zero}, v2(-1, 1));
   guard_line(model, "(44) degenerate: zero force and zero trend at corner 12", M("1"), {v2(2, 1), zero}, zero);
+
+  // The errata (proofs/chapter_example.md §7.2, §7.5, §7.7, §7.10), each checked: a failed check
+  // makes the walkthrough exit 1 (it runs under ctest).
+  std::cout << "\nErrata of the chapter, side by side with rbhd's answer (proofs/chapter_example.md):\n";
+  const auto next_is = [&](const GuardExplanation<Q>& e, const char* label) {
+    return e.result.next.size() == 1 && K.label(e.result.next[0]) == label;
+  };
+  bool errata = true;
+  errata &= erratum(model, "(22), §7.2", "\"there is no approach velocity ... that will result in the system ending in mode 1, and so (22) is not possible\"",
+                    "(22) does occur: at corner 12 with ẋ < 0 < ẏ, wall 2 separates and the state goes to 1", M("0"), {v2(2, 1), v2(-1, 1)},
+                    zero, [&](const auto& e) { return next_is(e, "1"); });
+  errata &= erratum(model, "(37), §7.5", "G_1,4 impulsive needs \"U_4(P̂_14) ≥ 0\"",
+                    "a typo: (5) asks U_4(P̂_4) ≥ 0, the impulse of the target J = 4 (P̂_4 = 2 here, P̂_14 = (-5/2, 5/2))", M("1"),
+                    {v2(-1, 1), v2(-5, 0)}, zero, [&](const auto& e) {
+                      for (const auto& c : e.candidates)
+                        if (K.label(c.mode) == "4")
+                          return c.admissible && c.conditions[0].what == "U_4(P̂_4) ≥ 0" && *c.conditions[0].value == Q(2);
+                      return false;
+                    });
+  errata &= erratum(model, "(40)–(42), §7.7", "G_1,0 = {A_1 q̈_0 > 0} (u_y < 0), with (41)/(42) only at rest in a corner",
+                    "(40) needs \"no new impact\" too: this state meets (40) but impacts wall 2 and goes to 12", M("1"),
+                    {v2(2, 1), v2(1, 0)}, v2(0, -1), [&](const auto& e) { return e.result.kind == Case::impulsive && next_is(e, "12"); });
+  errata &= erratum(model, "(44), §7.10", "G_1 = {a_2 ≺ 0 ∨ a_4 ≺ 0 ∨ U_1(λ_1) ≺ 0}",
+                    "at u_x = 0 no gap trends negative and λ_1 = u_y ≥ 0, yet 1 is not admissible (A_2 q̈_1 = 0 is not > 0): "
+                    "it goes to 12 while the outlet formula says it stays", M("1"), {v2(2, 1), zero}, v2(0, 1),
+                    [&](const auto& e) { return !e.result.stays && next_is(e, "12") && !e.result.outlet; });
 
   // (45)–(46) Resets.
   std::cout << "\nResets (45)–(46), qd⁺ as functions of qd⁻ (linear: read from unit velocities):\n";
@@ -161,5 +239,5 @@ int main() {
   for (const auto& t : Gamma)
     if (!A.find(t.from, t.to)) std::cout << " (" << K.label(t.from) << "," << K.label(t.to) << ")";
   std::cout << "\n";
-  return 0;
+  return errata ? 0 : 1;
 }

@@ -39,5 +39,5 @@
   template Mat<S> detail::force_directions<S>(const Snapshot<S>&, const ContactSystem<S>&, const Mat<S>&); \
   template void detail::solve_forces<S>(ContactSystem<S>&, const Mat<S>&, const Vec<S>&, const Vec<S>&); \
   template ModeSet<S> modes<S>(const PolyhedralModel<S>&);                                          \
-  template AchievableSet<S> achievable<S>(const PolyhedralModel<S>&, const Input<S>&);              \
+  template AchievableSet<S> achievable<S>(const PolyhedralModel<S>&, const Input<S>&, bool);        \
   }

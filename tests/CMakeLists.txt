@@ -18,7 +18,8 @@ add_executable(rbhd_tests
   test_errors.cpp
   test_expression.cpp
   test_friction.cpp
-  test_simulate.cpp)
+  test_simulate.cpp
+  test_explain.cpp)
 target_link_libraries(rbhd_tests PRIVATE rbhd_testing)
 target_compile_options(rbhd_tests PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_tests DISCOVERY_TIMEOUT 60)

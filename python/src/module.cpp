@@ -94,16 +94,17 @@ PYBIND11_MODULE(rbhd, m) {
       .def("check", [](Model& s, const py::kwargs& o) { return s.answer(request("check", {}, o), false); },
            "{valid, polyhedral, problems}")
       .def("modes", [](Model& s, const py::kwargs& o) { return s.answer(request("modes", {}, o), true); },
-           "The modes 𝒥 (1): {modes, excluded, count, exact}; keyword scalar.")
+           "The modes 𝒥 (1): {modes, excluded, count, exact}; keywords scalar, explain (each exclusion's Farkas sentence).")
       .def("transitions", [](Model& s, const py::kwargs& o) { return s.answer(request("transitions", {}, o), false); },
            "The transitions Γ (2): {transitions, count, exact}.")
       .def("achievable", [](Model& s, const py::kwargs& o) { return s.answer(request("achievable", {}, o), true); },
-           "The achievable transitions Γ̃: {achievable, count, exact}; keywords u, t, scalar.")
+           "The achievable transitions Γ̃: {achievable, count, exact}; keywords u, t, scalar, why (not_achievable: each "
+           "other pair of Γ with its reason and Farkas certificate).")
       .def("domain",
            [](Model& s, py::handle mode, py::handle q, py::handle qd, const py::kwargs& o) {
              return s.answer(request("domain", {{"mode", mode}, {"q", q}, {"qd", qd}}, o), false);
            },
-           "mode"_a, "q"_a, "qd"_a, "Whether (q, qd) ∈ D_mode (3): {in_domain, violations}.")
+           "mode"_a, "q"_a, "qd"_a, "Whether (q, qd) ∈ D_mode (3): {in_domain, violations}; keyword explain (every condition).")
       .def("flow",
            [](Model& s, py::handle mode, py::handle q, py::handle qd, const py::kwargs& o) {
              return s.answer(request("flow", {{"mode", mode}, {"q", q}, {"qd", qd}}, o), false);
@@ -113,14 +114,17 @@ PYBIND11_MODULE(rbhd, m) {
            [](Model& s, py::handle frm, py::handle to, py::handle q, py::handle qd, const py::kwargs& o) {
              return s.answer(request("reset", {{"from", frm}, {"to", to}, {"q", q}, {"qd", qd}}, o), false);
            },
-           "frm"_a, "to"_a, "q"_a, "qd"_a, "The reset R_from,to (9): {q, qd, impulse, slip, ...}; keywords slip, scalar.")
+           "frm"_a, "to"_a, "q"_a, "qd"_a,
+           "The reset R_from,to (9): {q, qd, impulse, slip, ...}; keywords slip, scalar, explain (preconditions, "
+           "in_guard, warning; with u, t).")
       .def("guard",
            [](Model& s, py::handle mode, py::handle q, py::handle qd, const py::kwargs& o) {
              return s.answer(request("guard", {{"mode", mode}, {"q", q}, {"qd", qd}}, o), false);
            },
            "mode"_a, "q"_a, "qd"_a,
            "The guard (5)-(8) at (q, qd): {case, admissible, stays, next, outlet, ...}; keywords u, t, "
-           "max_trend_order, scalar.")
+           "max_trend_order, scalar, explain (why_case, why_scope, and every candidate of the scope with its "
+           "conditions: docs/protocol.md §4.12).")
       .def("simulate",
            [](Model& s, py::handle mode, py::handle q, py::handle qd, const py::kwargs& o) {
              auto a = s.answer(request("simulate", {{"mode", mode}, {"q", q}, {"qd", qd}}, o), true).cast<py::dict>();

@@ -15,6 +15,7 @@ using json = nlohmann::json;
 
 namespace rbhd {
 void print_compare(std::ostream& o, const json& answer, const ConstraintSet& K);  // src/cli/compare_text.cpp
+void print_explanation(std::ostream& o, const std::string& op, const json& answer, const ConstraintSet& K);  // src/cli/explain_text.cpp
 int run_scenarios(const std::string& action, const std::vector<std::string>& args, bool as_json);  // src/cli/scenarios.cpp
 }
 
@@ -76,7 +77,7 @@ void print_text(const std::string& op, const json& a, const rbhd::ConstraintSet&
       o << "  (" << label(K, t["from"]) << "," << label(K, t["to"]) << ")";
       if (t.contains("case"))
         o << "  " << t["case"].get<std::string>() << ", witness q = " << vec_text(t["witness"]["q"])
-          << ", qd = " << vec_text(t["witness"]["qd"]);
+          << ", qd = " << vec_text(t["witness"]["qd"]) << ", margin " << (t["margin"].is_string() ? t["margin"].get<std::string>() : t["margin"].dump());
       o << "\n";
     }
   } else if (op == "domain") {
@@ -97,7 +98,8 @@ void print_text(const std::string& op, const json& a, const rbhd::ConstraintSet&
     for (const auto& c : a["admissible"])
       o << "  " << label(K, c["mode"]) << (c["slip"].empty() ? "" : " slip " + map_text(c["slip"])) << ": "
         << (iv ? "P̂: " : "λ: ") << map_text(c[iv ? "impulse" : "lambda"]) << (iv ? ", qd⁺ = " : ", q̈ = ")
-        << vec_text(c[iv ? "qd_plus" : "qdd"]) << (c["force_unique"].get<bool>() ? "" : " (force not unique)") << "\n";
+        << vec_text(c[iv ? "qd_plus" : "qdd"]) << (c["force_unique"].get<bool>() ? "" : " (force not unique)")
+        << ", margin " << (c["margin"].is_string() ? c["margin"].get<std::string>() : c["margin"].dump()) << "\n";
     if (a["admissible"].empty()) o << "  none: no admissible mode (inconsistent)\n";
     o << "stays: " << (a["stays"].get<bool>() ? "yes" : "no") << ", outlet: " << (a["outlet"].get<bool>() ? "yes" : "no") << "\n";
     const int order = a["trend_order"].get<int>();
@@ -135,7 +137,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string model_path, scalar = "double", mode, from, to, q, qd, u, t;
   std::vector<std::string> params;
-  bool as_json = false;
+  bool as_json = false, explain = false, why = false;
   const auto common = [&](CLI::App* c) {
     c->add_option("model", model_path, "model file (JSON)")->required();
     c->add_option("--scalar", scalar, "double, mp50, mp100 or rational")->check(CLI::IsMember({"double", "mp50", "mp100", "rational"}));
@@ -151,17 +153,23 @@ int main(int argc, char** argv) {
     c->add_option("--t", t, "time");
   };
   for (const char* name : {"modes", "transitions", "check", "query"}) common(app.add_subcommand(name, name));
+  app.get_subcommand("modes")->add_flag("--explain", explain, "read each excluded set's Farkas certificate as a sentence");
   auto* ach = app.add_subcommand("achievable", "achievable transitions Γ̃");
   common(ach), input(ach);
+  ach->add_flag("--why", why, "for each pair of Γ outside Γ̃: the conditions no state meets, with their Farkas certificate");
   for (const char* name : {"domain", "flow", "guard"}) {
     auto* c = app.add_subcommand(name, name);
     common(c), state(c), c->add_option("--mode", mode, "mode: constraint names, comma-separated, {} for none")->required();
     if (std::string(name) != "domain") input(c);
+    if (std::string(name) != "flow")
+      c->add_flag("--explain", explain, "every condition with its value and equation (guard: every candidate of the scope)");
   }
   auto* rst = app.add_subcommand("reset", "reset R_{I,J}");
   common(rst), state(rst);
   rst->add_option("--from", from)->required();
   rst->add_option("--to", to)->required();
+  rst->add_flag("--explain", explain, "the preconditions, and whether the state is in G_{I,J} (then --u, --t: the guard's input)");
+  input(rst);
   std::string until, tol, max_step, output_step, csv, svg, zeno;
   std::size_t max_events = 0;
   bool progress = false;
@@ -240,6 +248,8 @@ int main(int argc, char** argv) {
   if (!qd.empty()) req["qd"] = numbers(qd);
   if (!u.empty()) req["u"] = numbers(u);
   if (!t.empty()) req["t"] = t;
+  if (explain) req["explain"] = true;
+  if (why) req["why"] = true;
   if (op == "simulate") {
     req["until"] = until;
     if (!tol.empty()) req["tol"] = tol;
@@ -290,6 +300,7 @@ int main(int argc, char** argv) {
     std::cout << a.dump() << "\n";
   } else if (a["ok"].get<bool>()) {
     print_text(op, a, oracle->spec().K, oracle->spec().polyhedral());
+    if (explain || why) rbhd::print_explanation(std::cout, op, a, oracle->spec().K);
   } else {
     std::cerr << "rbhd: " << a["error"]["code"].get<std::string>() << ": " << a["error"]["message"].get<std::string>() << "\n";
   }

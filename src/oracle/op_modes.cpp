@@ -4,7 +4,7 @@
 
 namespace rbhd::oracle {
 
-template <class S, class R, class W> void modes_op(Context& c, std::string_view op, const R&, W& w) {
+template <class S, class R, class W> void modes_op(Context& c, std::string_view op, const R& r, W& w) {
   const ConstraintSet& K = c.spec.K;
   std::vector<Mode> list;
   const ModeSet<S>* exact = nullptr;       // polyhedral: 𝒥 with Farkas certificates
@@ -31,10 +31,12 @@ template <class S, class R, class W> void modes_op(Context& c, std::string_view 
     w.key("exact"), w.boolean(exact && exact->exact);
     w.key("excluded"), w.begin_array();
     if (exact) {
+      const bool explain = r.flag("explain", false);  // the certificate read as a sentence
       for (const auto& e : exact->excluded) {
         w.begin_object();
         w.key("farkas"), numbers(w, e.farkas);
         w.key("normals"), names(w, e.normals);
+        if (explain) w.key("sentence"), w.string(farkas_sentence(c.polyhedral<S>(op), e));
         w.end_object();
       }
     } else {
@@ -68,11 +70,34 @@ template <class S, class R, class W> void modes_op(Context& c, std::string_view 
   w.end_object();
 }
 
+/// A pair outside Γ̃ in words: each way its guard could hold, and the conditions that cannot hold
+/// together there (the rows its Farkas certificate combines).
+template <class S> std::string not_achievable_reason(const ConstraintSet& K, const NotAchievable<S>& na) {
+  std::string s = "no state of D_" + K.label(na.from) + " is in G_" + K.label(na.from) + "," + K.label(na.to);
+  if (na.tried.empty()) return s + ": no configuration touches exactly the normals of " + K.label(na.to) + " with the others apart";
+  s += ":";
+  for (std::size_t t = 0; t < na.tried.size(); ++t) {
+    const Refutation<S>& f = na.tried[t];
+    s += std::string(t ? ";" : "") + " " + (f.kind == Case::impulsive ? "impulsive" : "non-impulsive") + " at touching {" +
+         K.label(f.touching) + "}, scope {" + K.label(f.scope) + "}" + (f.candidate ? ", candidate " + K.label(*f.candidate) : ", no velocity") +
+         ": ";
+    std::string rows;
+    for (Eigen::Index i = 0; i < f.certificate.size(); ++i)
+      if (f.certificate[i] != S(0)) rows += (rows.empty() ? "" : ", ") + f.rows[static_cast<std::size_t>(i)];
+    s += rows.empty() ? "no certificate found" : rows + " cannot hold together";
+  }
+  return s;
+}
+
 template <class S, class R, class W> void achievable_op(Context& c, const R& r, W& w) {
   AchievableSet<S> A;
+  const bool why = r.flag("why", false);  // the reason for each pair of Γ outside Γ̃ (polyhedral models)
+  RBHD_THROW_UNLESS(!why || c.spec.polyhedral(), "not_supported",
+                    "achievable: why needs a polyhedral model (otherwise Γ̃ is a lower bound from a witness search, "
+                    "and a pair it misses has no proof of absence)");
   if (c.spec.polyhedral()) {
     const Input<S> in = c.input<S>(r);
-    A = achievable(c.polyhedral<S>("achievable"), in);
+    A = achievable(c.polyhedral<S>("achievable"), in, why);
   } else {  // a lower bound, by the guard at searched states (rbhd/solve/witness.hpp)
     const SearchedModes<double>& found = c.search();
     std::vector<Mode> list;
@@ -86,6 +111,9 @@ template <class S, class R, class W> void achievable_op(Context& c, const R& r, 
     w.begin_object();
     w.key("case"), w.string(t.kind == Case::impulsive ? "impulsive" : "non-impulsive");
     w.key("from"), names(w, t.from);
+    w.key("margin");
+    if (t.margin) w.number(*t.margin);
+    else w.null();
     w.key("to"), names(w, t.to);
     w.key("witness"), w.begin_object();
     w.key("q"), numbers(w, t.q);
@@ -96,6 +124,38 @@ template <class S, class R, class W> void achievable_op(Context& c, const R& r, 
   w.end_array();
   w.key("count"), w.unsigned_integer(A.transitions.size());
   w.key("exact"), w.boolean(A.exact);
+  if (why) {
+    w.key("not_achievable"), w.begin_array();
+    for (const NotAchievable<S>& na : A.not_achievable) {
+      w.begin_object();
+      w.key("certificate"), w.begin_array();
+      for (const Refutation<S>& f : na.tried) {
+        w.begin_object();
+        w.key("candidate");
+        if (f.candidate) names(w, *f.candidate);
+        else w.null();
+        w.key("case"), w.string(f.kind == Case::impulsive ? "impulsive" : "non-impulsive");
+        w.key("scope"), names(w, f.scope);
+        w.key("terms"), w.begin_array();
+        for (Eigen::Index i = 0; i < f.certificate.size(); ++i) {
+          if (f.certificate[i] == S(0)) continue;
+          w.begin_object();
+          w.key("condition"), w.string(f.rows[static_cast<std::size_t>(i)]);
+          w.key("multiplier"), w.number(f.certificate[i]);
+          w.end_object();
+        }
+        w.end_array();
+        w.key("touching"), names(w, f.touching);
+        w.end_object();
+      }
+      w.end_array();
+      w.key("from"), names(w, na.from);
+      w.key("reason"), w.string(not_achievable_reason(c.spec.K, na));
+      w.key("to"), names(w, na.to);
+      w.end_object();
+    }
+    w.end_array();
+  }
   w.end_object();
 }
 

@@ -6,10 +6,35 @@
 
 namespace rbhd::oracle {
 
+/// Conditions of an explanation (rbhd/hybrid/explain.hpp): [{equation, holds, order, strict, value, what}].
+template <class S, class W> void write_conditions(W& w, const std::vector<Condition<S>>& conditions) {
+  w.begin_array();
+  for (const Condition<S>& c : conditions) {
+    w.begin_object();
+    w.key("equation"), w.string(c.equation);
+    w.key("holds"), w.boolean(c.holds);
+    w.key("order"), w.integer(c.order);
+    w.key("strict"), w.boolean(c.strict);
+    w.key("value");
+    if (c.value) w.number(*c.value);
+    else w.null();
+    w.key("what"), w.string(c.what);
+    w.end_object();
+  }
+  w.end_array();
+}
+
 template <class S, class R, class W> void domain_op(Context& c, const R& r, W& w) {
   const Mode I = r.mode(c.spec.K, "mode");
-  const auto d = c.with_model<S>([&](const auto& model) { return domain(model, I, c.state<S>(r)); });
+  const bool explain = r.flag("explain", false);
+  std::vector<Condition<S>> conditions;
+  const auto d = c.with_model<S>([&](const auto& model) {
+    const Snapshot<S> x = snapshot(model, c.state<S>(r));
+    if (explain) conditions = explain_domain(x, I);
+    return domain(x, I);
+  });
   w.begin_object();
+  if (explain) w.key("conditions"), write_conditions(w, conditions);
   w.key("in_domain"), w.boolean(d.in_domain);
   w.key("violations"), w.begin_array();
   for (const auto& v : d.violations) {
@@ -43,19 +68,31 @@ template <class S, class R, class W> void flow_op(Context& c, const R& r, W& w) 
 template <class S, class R, class W> void reset_op(Context& c, const R& r, W& w) {
   const Mode I = r.mode(c.spec.K, "from"), J = r.mode(c.spec.K, "to");
   const Slip s = r.slip(c.spec.K);
-  const auto R_ = c.with_model<S>([&](const auto& model) { return reset(model, I, J, c.state<S>(r), s); });
+  const bool explain = r.flag("explain", false);
+  ResetExplanation<S> e;
+  const auto R_ = c.with_model<S>([&](const auto& model) {
+    // With "explain", the input (t, u) too: the guard of I decides whether the state is in G_{I,J}.
+    const Input<S> in = explain ? c.input<S>(r) : Input<S>{};
+    const Snapshot<S> x = snapshot(model, c.state<S>(r), in);
+    const ResetResult<S> result = reset(x, I, J, s);
+    if (explain) e = explain_reset(x, I, J);
+    return result;
+  });
   w.begin_object();
   w.key("force_unique"), w.boolean(R_.force_unique);
   w.key("impulse"), by_name(w, c.names, J, R_.impulse);
+  if (explain) w.key("in_guard"), w.boolean(e.in_guard);
   w.key("motion_unique"), w.boolean(R_.motion_unique);
+  if (explain) w.key("preconditions"), write_conditions(w, e.preconditions);
   w.key("q"), numbers(w, R_.q);
   w.key("qd"), numbers(w, R_.qd);
   w.key("slip"), slips(w, c.names, R_.slip);
+  if (explain) w.key("warning"), w.string(e.warning);
   w.end_object();
 }
 
 /// The guard's answer; "impulse"/"qd_plus" in the impulsive case, "lambda"/"qdd" otherwise.
-template <class S, class W> void write_guard(W& w, const Names& n, const GuardResult<S>& g) {
+template <class S, class W> void write_guard(W& w, const Names& n, const GuardResult<S>& g, const GuardExplanation<S>* e = nullptr) {
   const bool iv = g.kind == Case::impulsive;
   w.begin_object();
   w.key("admissible"), w.begin_array();
@@ -73,6 +110,20 @@ template <class S, class W> void write_guard(W& w, const Names& n, const GuardRe
     w.end_object();
   }
   w.end_array();
+  if (e) {  // every candidate of the scope with its conditions (rbhd/hybrid/explain.hpp)
+    w.key("candidates"), w.begin_array();
+    for (const CandidateExplanation<S>& c : e->candidates) {
+      w.begin_object();
+      w.key("admissible"), w.boolean(c.admissible);
+      w.key("conditions"), write_conditions(w, c.conditions);
+      w.key("force_unique"), w.boolean(c.force_unique);
+      w.key("mode"), names(w, c.mode);
+      w.key("note"), w.string(c.note);
+      w.key("slip"), slips(w, n, c.slip);
+      w.end_object();
+    }
+    w.end_array();
+  }
   w.key("case"), w.string(iv ? "impulsive" : "non-impulsive");
   w.key("in_domain"), w.boolean(true);
   w.key("next"), w.begin_array();
@@ -84,11 +135,35 @@ template <class S, class W> void write_guard(W& w, const Names& n, const GuardRe
   w.key("touching"), names(w, g.touching);
   w.key("trend_decided"), w.boolean(g.decided);
   w.key("trend_order"), w.integer(g.trend_order);
+  if (e) {
+    w.key("why_case"), write_conditions(w, e->why_case);
+    w.key("why_scope"), w.begin_array();
+    for (const ScopeRow& row : e->why_scope) {
+      w.begin_object();
+      w.key("constraint"), w.constraint(row.constraint);
+      w.key("equation"), w.string(row.equation);
+      w.key("in_scope"), w.boolean(row.in_scope);
+      w.key("reason"), w.string(row.reason);
+      w.end_object();
+    }
+    w.end_array();
+  }
   w.end_object();
 }
 
 template <class S, class R, class W> void guard_op(Context& c, const R& r, W& w) {
   const Mode I = r.mode(c.spec.K, "mode");
+  // "explain": every candidate of the scope with its conditions (rbhd/hybrid/explain.hpp); the
+  // answer is then the enumeration's, which is the guard's (tests/properties_guard.cpp).
+  if (r.flag("explain", false)) {
+    const auto e = c.with_model<S>([&](const auto& model) {
+      const int order = r.has("max_trend_order") ? r.integer_in("max_trend_order", 0, 64) : default_trend_order;
+      const Input<S> in = c.input<S>(r);
+      return explain_guard(snapshot(model, c.state<S>(r), in), I, order);
+    });
+    write_guard(w, c.names, e.result, &e);
+    return;
+  }
   const auto g = c.with_model<S>([&](const auto& model) {
     // "max_trend_order": 0 … 64 (default 6, rbhd/hybrid/trend.hpp); errors are reported in the order
     // the fields are read here: max_trend_order, t, u, q, qd.

@@ -7,11 +7,16 @@
 //   impulsive:      an impacting k ∈ T (A_k qd < 0) and a candidate (J, s) of I_IV;
 //   non-impulsive:  the scope S = I_FA ⊇ I, the signs σ of the tangential velocities of S's normals
 //                   outside S, and a candidate (J, s) of S;
-// and solving one exact LP in (qd, P̂ or λ) for each. The first feasible combination is the witness.
+// and solving one exact LP in (qd, P̂ or λ) for each. The witness is the first combination whose LP
+// has a solution with every inequality > 0 (a positive margin), else the first feasible one (margin 0).
+// With `why`, each pair of Γ that is not achievable gets its reason: every combination tried, each
+// with the Farkas certificate of its LP (LinearSystem::farkas) over the LP's named rows.
 #pragma once
 
 #include "rbhd/hybrid/contact.hpp"
 #include "rbhd/hybrid/modes.hpp"
+
+#include <string>
 
 namespace rbhd {
 
@@ -19,10 +24,29 @@ template <class S> struct AchievableTransition {
   Mode from, to;
   Case kind;    ///< the case of the witness (impulsive is tried first)
   Vec<S> q, qd; ///< a witness state in G_{from,to}
+  std::optional<S> margin;  ///< the smallest inequality of the witness's conditions (0: on a boundary)
+};
+
+/// One combination (case, touching set, scope, candidate) that could have given a pair, and why it
+/// does not: its LP's rows and a Farkas certificate over them.
+template <class S> struct Refutation {
+  Case kind;
+  Mode touching, scope;
+  std::optional<Mode> candidate;  ///< J; none when no velocity realises the case at all
+  Slip slip;
+  std::vector<std::string> rows;  ///< each row as a condition ("A_4 qd < 0", "U_1(P̂_14) ≥ 0")
+  Vec<S> certificate;             ///< the multiplier of each row (empty if none was found)
+};
+
+/// A pair of Γ with no state in its guard, and every way it was tried.
+template <class S> struct NotAchievable {
+  Mode from, to;
+  std::vector<Refutation<S>> tried;
 };
 
 template <class S> struct AchievableSet {
   std::vector<AchievableTransition<S>> transitions;  ///< in Γ's order
+  std::vector<NotAchievable<S>> not_achievable;       ///< with `why`: the other pairs of Γ, in Γ's order
   bool exact = false;
   std::optional<std::size_t> find(Mode I, Mode J) const {
     for (std::size_t i = 0; i < transitions.size(); ++i)
@@ -31,7 +55,7 @@ template <class S> struct AchievableSet {
   }
 };
 
-/// Γ̃ at input (t, u) for a polyhedral model.
-template <class S> AchievableSet<S> achievable(const PolyhedralModel<S>& m, const Input<S>& in = {});
+/// Γ̃ at input (t, u) for a polyhedral model; with `why`, the reason for each pair of Γ outside it.
+template <class S> AchievableSet<S> achievable(const PolyhedralModel<S>& m, const Input<S>& in = {}, bool why = false);
 
 }  // namespace rbhd

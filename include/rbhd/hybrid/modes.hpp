@@ -10,7 +10,7 @@ namespace rbhd {
 
 template <class S> struct ModeWitness {
   Mode mode;
-  Vec<S> q;  ///< a configuration with a_{I_n}(q) = 0 and a_{K_n}(q) ≥ 0
+  Vec<S> q;  ///< a configuration with a_{I_n}(q) = 0 and a_{K_n}(q) ≥ 0, > 0 off I_n where possible
 };
 
 /// Why a set of normals N can never touch at once: a Farkas certificate y over K_n with y_k ≥ 0 off N,

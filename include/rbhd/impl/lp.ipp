@@ -10,6 +10,34 @@ template <class S> void LinearSystem<S>::add(Row kind, const Vec<S>& a, const S&
   rows_.push_back({kind, a, c, scale});
 }
 
+template <class S> std::optional<Vec<S>> LinearSystem<S>::farkas() const {
+  if (solve()) return std::nullopt;
+  const auto m = static_cast<Eigen::Index>(rows_.size());
+  Vec<S> c(m), strict = Vec<S>::Zero(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    c[i] = rows_[static_cast<std::size_t>(i)].c;
+    if (rows_[static_cast<std::size_t>(i)].kind == Row::gt) strict[i] = S(1);
+  }
+  for (int alternative = 0; alternative < 2; ++alternative) {
+    LinearSystem<S> dual(m);
+    for (Eigen::Index j = 0; j < n_; ++j) {
+      Vec<S> a(m);
+      for (Eigen::Index i = 0; i < m; ++i) a[i] = rows_[static_cast<std::size_t>(i)].a[j];
+      dual.equal(a, S(0));  // Σ y_i a_i = 0
+    }
+    for (Eigen::Index i = 0; i < m; ++i)
+      if (rows_[static_cast<std::size_t>(i)].kind != Row::eq) dual.at_least(Vec<S>(Vec<S>::Unit(m, i)), S(0));
+    if (alternative == 0) {
+      dual.equal(c, S(1));  // Σ y_i c_i = −1
+    } else {
+      dual.at_least(Vec<S>(-c), S(0));     // Σ y_i c_i ≤ 0
+      dual.equal(strict, S(-1));           // Σ y_i = 1 over the strict rows
+    }
+    if (auto w = dual.solve()) return w->x;
+  }
+  return std::nullopt;
+}
+
 namespace detail {
 
 /// Dense simplex tableau in standard form: minimise c·y subject to A y = b, y ≥ 0, b ≥ 0.

@@ -57,7 +57,10 @@ template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m) {
   for_each_subset(K.normals(), [&](Mode N) {
     for (Mode bad : infeasible)
       if (bad.subset_of(N)) return;
-    const auto w = detail::touching_lp(m, N, false).solve();
+    // A witness in the relative interior of N's face where one exists (the other gaps > 0), so
+    // that the witness of 0 is an interior point, not a corner.
+    auto w = detail::touching_lp(m, N, true).solve();
+    if (!w) w = detail::touching_lp(m, N, false).solve();
     if (!w) {
       infeasible.push_back(N);
       r.excluded.push_back({N, detail::farkas_certificate(m, N)});

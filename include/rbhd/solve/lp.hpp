@@ -42,6 +42,21 @@ template <class S> class LinearSystem {
       }
     return m;
   }
+  /// The same system with every ≥ row made strict: a witness of it has a positive margin.
+  LinearSystem strictly() const {
+    LinearSystem r = *this;
+    for (auto& row : r.rows_)
+      if (row.kind == Row::ge) row.kind = Row::gt;
+    return r;
+  }
+  std::size_t size() const { return rows_.size(); }
+  /// Why the system has no solution (Motzkin's transposition theorem, proofs/exact_lp.md): multipliers
+  /// y, one per row in the order added, y ≥ 0 on the inequality rows, with Σ y_i a_i = 0 and either
+  /// Σ y_i c_i = −1, or Σ y_i c_i ≤ 0 with Σ y_i = 1 over the strict rows. Then Σ y_i (a_i·x + c_i) is
+  /// the constant Σ y_i c_i for every x, which the rows would make ≥ 0 (> 0 with a strict row in the
+  /// sum): impossible. Nothing when the system is feasible (or, in a floating scalar, when neither
+  /// alternative is found within the tolerance).
+  std::optional<Vec<S>> farkas() const;
 
  private:
   enum class Row { eq, ge, gt };

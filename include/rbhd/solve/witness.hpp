@@ -148,7 +148,12 @@ AchievableSet<typename Mdl::Scalar> search_achievable(const Mdl& m, const std::v
   const auto record = [&](Mode I, const GuardResult<S>& g, const State<S>& x) {
     for (Mode J : g.next)
       for (std::size_t p = 0; p < Gamma.size(); ++p)
-        if (Gamma[p].from == I && Gamma[p].to == J && !found[p]) found[p] = AchievableTransition<S>{I, J, g.kind, x.q, x.qd};
+        if (Gamma[p].from == I && Gamma[p].to == J && !found[p]) {
+          std::optional<S> margin;  // the guard's margin of the admitted candidate J
+          for (const auto& c : g.admissible)
+            if (c.mode == J) margin = c.margin;
+          found[p] = AchievableTransition<S>{I, J, g.kind, x.q, x.qd, margin};
+        }
   };
   for (const Transition& t : Gamma) {
     const Mode I = t.from, U = t.from | t.to;
