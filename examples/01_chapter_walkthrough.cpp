@@ -228,16 +228,16 @@ int main() {
   guard_line(model, "(2,3) non-impulsive: at rest in corner 23", M("2"), {v2(1, -1), zero}, v2(-1, 0));
 
   // Practice problem 2: Γ̃ under gravity, u = (0, −m g) with m = 1, g = 10.
-  const auto A = achievable(model, Input<Q>{Q(0), v2(0, -10)});
+  const auto A = achievable(model, Input<Q>{Q(0), v2(0, -10)}, true);
   std::cout << "\nPractice problem 2 (proofs/practice_2.md): achievable transitions Γ̃ under gravity u = (0, −m g), "
-            << A.transitions.size() << " of " << Gamma.size() << ":\n";
+            << A.transitions.size() << " of " << Gamma.size() << " (margin: the smallest inequality at the witness):\n";
   for (const auto& t : A.transitions)
     std::cout << "  (" << K.label(t.from) << "," << K.label(t.to) << ") "
               << (t.kind == Case::impulsive ? "impulsive    " : "non-impulsive") << "  witness q = " << vec_text(t.q)
-              << ", qd = " << vec_text(t.qd) << "\n";
-  std::cout << "  not achievable:";
-  for (const auto& t : Gamma)
-    if (!A.find(t.from, t.to)) std::cout << " (" << K.label(t.from) << "," << K.label(t.to) << ")";
+              << ", qd = " << vec_text(t.qd) << ", margin " << (t.margin ? to_string(*t.margin) : "—") << "\n";
+  std::cout << "  not achievable, each with the conditions no state meets together (a Farkas certificate):\n";
+  for (const auto& na : A.not_achievable)
+    std::cout << "  (" << K.label(na.from) << "," << K.label(na.to) << "): " << not_achievable_reason(K, na) << "\n";
   std::cout << "\n";
   return errata ? 0 : 1;
 }

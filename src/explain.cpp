@@ -8,6 +8,7 @@
   template std::vector<Condition<S>> explain_domain<S>(const Snapshot<S>&, Mode);                     \
   template ResetExplanation<S> explain_reset<S>(const Snapshot<S>&, Mode, Mode);                      \
   template std::string farkas_sentence<S>(const PolyhedralModel<S>&, const ModeExclusion<S>&);        \
+  template std::string not_achievable_reason<S>(const ConstraintSet&, const NotAchievable<S>&);       \
   }
 RBHD_INSTANTIATE_EXPLAIN(double)
 RBHD_INSTANTIATE_EXPLAIN(mp50)

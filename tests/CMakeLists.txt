@@ -73,6 +73,24 @@ rbhd_cli_test(guard "guard ${chapter} --mode 1 --q -1,1 --qd -5,0 --scalar ratio
 rbhd_cli_test(guard_json "guard ${chapter} --mode 1 --q -1,1 --qd -5,0 --scalar rational --json" -DGOLDEN=${golden}/chapter_guard_1_4.json)
 rbhd_cli_test(guard_trend "guard ${PROJECT_SOURCE_DIR}/examples/models/bead.json --mode circle --q 0,1 --qd 1,0 --scalar rational" -DGOLDEN=${golden}/bead_guard_trend.txt)
 rbhd_cli_test(reset "reset ${chapter} --from 1 --to 4 --q -1,1 --qd -5,0 --scalar rational" -DGOLDEN=${golden}/chapter_reset_1_4.txt)
+# Explanations (docs/protocol.md §4.12): the guard's every candidate, and the walkthrough's whole
+# output (its reasons and the errata, each checked: the walkthrough exits 1 if one is not confirmed).
+rbhd_cli_test(guard_explain "guard ${chapter} --mode 1 --q -1,1 --qd -5,0 --scalar rational --explain" -DGOLDEN=${golden}/chapter_guard_1_4_explain.txt)
+add_test(NAME walkthrough_golden COMMAND ${CMAKE_COMMAND} -DRBHD=$<TARGET_FILE:chapter_walkthrough> -DARGS= -DGOLDEN=${golden}/walkthrough.txt
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run.cmake)
+# docs/learn.md's exercises: each answer as its command prints it.
+rbhd_cli_test(learn_1 "guard ${chapter} --mode 2 --q 1,-1 --qd 0,0 --u -1,-1 --scalar rational --explain"
+              "-DSTDOUT_MATCH=  3: admissible.*holds  U_3.λ_3. ≥ 0: 1.*  23: rejected.*fails  U_2.λ_23. ≥ 0: -1/2")
+rbhd_cli_test(learn_2 "guard ${chapter} --mode 1 --q -1,1 --qd -1,0 --scalar rational --explain"
+              "-DSTDOUT_MATCH=  4: admissible.*  14: rejected.*fails  U_1.P̂_14. ≥ 0: -1/2")
+rbhd_cli_test(learn_3 "modes ${chapter} --scalar rational --explain"
+              "-DSTDOUT_MATCH=13 ∉ 𝒥: constraints 1 and 3 cannot touch at once: 1/2·a_1.q. . 1/2·a_3.q. = 1.*24 ∉ 𝒥")
+rbhd_cli_test(learn_4 "achievable ${chapter} --u 0,-10 --scalar rational --why"
+              "-DSTDOUT_MATCH=not achievable .17.:.*.1,14.: no state of D_1 is in G_1,14.*U_1.P̂_14. ≥ 0.*U_1.λ_14. ≥ 0")
+rbhd_cli_test(learn_5 "guard ${chapter} --mode 1 --q 2,1 --qd 0,0 --u 0,1 --scalar rational --explain"
+              "-DSTDOUT_MATCH=stays: no, outlet: no.*  1: rejected.*fails  .A_2 q̈ . Ȧ_2 qd. > 0: 0 .*  12: admissible")
+rbhd_cli_test(learn_6 "reset ${chapter} --from 1 --to 2 --q 2,1 --qd 1,0 --scalar rational --explain"
+              "-DSTDOUT_MATCH=qd⁺ = .1/5, 2/5.*warning: this state is not in G_1,2: the guard of 1 .impulsive. sends it to 12")
 rbhd_cli_test(outside_domain "flow ${chapter} --mode 1 --q 0,0 --qd 0,0" -DEXPECT_RC=1 "-DSTDERR_MATCH=state_not_in_domain")
 rbhd_cli_test(missing_model "modes ${CMAKE_CURRENT_SOURCE_DIR}/golden/no_such_model.json" -DEXPECT_RC=2 "-DSTDERR_MATCH=cannot read")
 rbhd_cli_test(bad_scalar "modes ${chapter} --scalar quad" -DEXPECT_RC=2)

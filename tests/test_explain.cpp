@@ -4,6 +4,7 @@
 // Typed over double, mp50 and rational (m = 3/2).
 #include "testing.hpp"
 
+#include <array>
 #include <map>
 #include <set>
 
@@ -21,7 +22,7 @@ std::string key(const std::string& what) {
 struct GuardCase {
   const char* equation;  // the chapter's, and the section of proofs/chapter_example.md
   const char* I;
-  std::initializer_list<const char*> q, qd, u;
+  std::array<const char*, 2> q, qd, u;
   const char* scope;
   /// Every candidate of the scope by label, with the conditions it fails (none: admissible).
   std::map<std::string, std::set<std::string>> fails;
@@ -64,6 +65,12 @@ const std::vector<GuardCase>& chapter_guards() {
   return cases;
 }
 
+template <class S> Vec<S> pair(const std::array<const char*, 2>& a) {
+  Vec<S> r(2);
+  r << v<S>(a[0]), v<S>(a[1]);
+  return r;
+}
+
 template <class S> class Explain : public ::testing::Test {
  protected:
   const PolyhedralModel<S> model = chapter_example<S>(v<S>("3/2"));
@@ -76,7 +83,7 @@ TYPED_TEST(Explain, ChapterGuardsListEveryCandidateAndItsFailingConditions) {
   const ConstraintSet& K = this->K;
   for (const GuardCase& c : chapter_guards()) {
     SCOPED_TRACE(c.equation);
-    const Snapshot<S> x = snapshot(this->model, state<S>(c.q, c.qd), input<S>(c.u));
+    const Snapshot<S> x = snapshot(this->model, State<S>{pair<S>(c.q), pair<S>(c.qd)}, Input<S>{S(0), pair<S>(c.u)});
     const GuardExplanation<S> e = explain_guard(x, mode(K, c.I));
     EXPECT_EQ(K.label(e.result.scope), c.scope);
     std::map<std::string, std::set<std::string>> got;
@@ -188,7 +195,9 @@ TYPED_TEST(Explain, NotAchievableUnderGravity) {
     EXPECT_FALSE(na.tried.empty()) << this->K.label(na.from) << "," << this->K.label(na.to);
     for (const auto& f : na.tried) {
       ASSERT_EQ(static_cast<std::size_t>(f.certificate.size()), f.rows.size());
-      EXPECT_FALSE(f.certificate.isZero());
+      bool nonzero = false;
+      for (Eigen::Index i = 0; i < f.certificate.size(); ++i) nonzero = nonzero || f.certificate[i] != S(0);
+      EXPECT_TRUE(nonzero);
     }
     if (this->K.label(na.from) == "1" && this->K.label(na.to) == "14")
       for (const auto& f : na.tried)

@@ -138,7 +138,9 @@ TEST(LPRational, FarkasCertificatesOfRandomSystems) {
     const auto lp = build<rational>(rows, 2);
     const auto y = lp.farkas();
     EXPECT_EQ(y.has_value(), !lp.solve().has_value());
-    if (y) ++infeasible, EXPECT_TRUE(certifies<rational>(rows, 2, *y)) << trial;
+    if (!y) continue;
+    ++infeasible;
+    EXPECT_TRUE(certifies<rational>(rows, 2, *y)) << trial;
   }
   EXPECT_GT(infeasible, 20);  // the draw makes both answers common
 }

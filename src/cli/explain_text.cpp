@@ -28,7 +28,7 @@ void condition(std::ostream& o, const json& c, const char* indent) {
 
 void guard(std::ostream& o, const json& a, const ConstraintSet& K) {
   const bool iv = a["case"] == "impulsive";
-  o << "\nwhy " << a["case"].get<std::string>() << " (5): " << (a["why_case"].empty() ? "no normal touches\n" : "\n");
+  o << "\nwhy " << a["case"].get<std::string>() << " (5):" << (a["why_case"].empty() ? " no normal touches\n" : "\n");
   for (const auto& c : a["why_case"]) condition(o, c, "  ");
   o << "scope {" << mode(K, a["scope"]) << "} by " << (iv ? "(6): the rows whose normal touches" : "(7): the rows whose normal touches, at zero velocity") << "\n";
   for (const auto& r : a["why_scope"])
@@ -42,8 +42,9 @@ void guard(std::ostream& o, const json& a, const ConstraintSet& K) {
     if (!c["note"].get<std::string>().empty()) o << "    (" << c["note"].get<std::string>() << ")\n";
   }
   const int order = a["trend_order"].get<int>();
-  o << (order == 0 ? "decided at trending order 0: by the quantities themselves (⪰ is ≥ and ≻ is >)\n"
-                   : "decided by trends read up to order " + std::to_string(order) + "\n");
+  if (iv) o << "impulsive: the inequalities of (5) are read as they are (an impact has no trends)\n";
+  else if (order == 0) o << "decided at trending order 0: by the quantities themselves (there ⪰ is ≥ and ≻ is >)\n";
+  else o << "decided by trends read up to order " << order << "\n";
 }
 
 }  // namespace

@@ -70,25 +70,6 @@ template <class S, class R, class W> void modes_op(Context& c, std::string_view 
   w.end_object();
 }
 
-/// A pair outside Γ̃ in words: each way its guard could hold, and the conditions that cannot hold
-/// together there (the rows its Farkas certificate combines).
-template <class S> std::string not_achievable_reason(const ConstraintSet& K, const NotAchievable<S>& na) {
-  std::string s = "no state of D_" + K.label(na.from) + " is in G_" + K.label(na.from) + "," + K.label(na.to);
-  if (na.tried.empty()) return s + ": no configuration touches exactly the normals of " + K.label(na.to) + " with the others apart";
-  s += ":";
-  for (std::size_t t = 0; t < na.tried.size(); ++t) {
-    const Refutation<S>& f = na.tried[t];
-    s += std::string(t ? ";" : "") + " " + (f.kind == Case::impulsive ? "impulsive" : "non-impulsive") + " at touching {" +
-         K.label(f.touching) + "}, scope {" + K.label(f.scope) + "}" + (f.candidate ? ", candidate " + K.label(*f.candidate) : ", no velocity") +
-         ": ";
-    std::string rows;
-    for (Eigen::Index i = 0; i < f.certificate.size(); ++i)
-      if (f.certificate[i] != S(0)) rows += (rows.empty() ? "" : ", ") + f.rows[static_cast<std::size_t>(i)];
-    s += rows.empty() ? "no certificate found" : rows + " cannot hold together";
-  }
-  return s;
-}
-
 template <class S, class R, class W> void achievable_op(Context& c, const R& r, W& w) {
   AchievableSet<S> A;
   const bool why = r.flag("why", false);  // the reason for each pair of Γ outside Γ̃ (polyhedral models)

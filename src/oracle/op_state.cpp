@@ -155,23 +155,19 @@ template <class S, class R, class W> void guard_op(Context& c, const R& r, W& w)
   const Mode I = r.mode(c.spec.K, "mode");
   // "explain": every candidate of the scope with its conditions (rbhd/hybrid/explain.hpp); the
   // answer is then the enumeration's, which is the guard's (tests/properties_guard.cpp).
-  if (r.flag("explain", false)) {
-    const auto e = c.with_model<S>([&](const auto& model) {
-      const int order = r.has("max_trend_order") ? r.integer_in("max_trend_order", 0, 64) : default_trend_order;
-      const Input<S> in = c.input<S>(r);
-      return explain_guard(snapshot(model, c.state<S>(r), in), I, order);
-    });
-    write_guard(w, c.names, e.result, &e);
-    return;
-  }
+  const bool explain = r.flag("explain", false);
+  std::optional<GuardExplanation<S>> e;
   const auto g = c.with_model<S>([&](const auto& model) {
     // "max_trend_order": 0 … 64 (default 6, rbhd/hybrid/trend.hpp); errors are reported in the order
     // the fields are read here: max_trend_order, t, u, q, qd.
     const int order = r.has("max_trend_order") ? r.integer_in("max_trend_order", 0, 64) : default_trend_order;
     const Input<S> in = c.input<S>(r);
-    return guard(model, I, c.state<S>(r), in, order);
+    const Snapshot<S> x = snapshot(model, c.state<S>(r), in);
+    if (!explain) return guard(x, I, order);
+    e = explain_guard(x, I, order);
+    return e->result;
   });
-  write_guard(w, c.names, g);
+  write_guard(w, c.names, g, e ? &*e : nullptr);
 }
 
 RBHD_ORACLE_OPS(domain_op)

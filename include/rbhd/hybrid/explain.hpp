@@ -14,6 +14,7 @@
 // set of walls with its Farkas certificate read as a sentence.
 #pragma once
 
+#include "rbhd/hybrid/achievable.hpp"
 #include "rbhd/hybrid/guard.hpp"
 #include "rbhd/hybrid/modes.hpp"
 #include "rbhd/hybrid/reset.hpp"
@@ -83,5 +84,9 @@ template <class S> ResetExplanation<S> explain_reset(const Snapshot<S>& x, Mode 
 /// The Farkas certificate of an excluded set of normals as a sentence: "walls 1 and 3 cannot touch
 /// at once: 1·a_1 + 1·a_3 = 2 for every q, …".
 template <class S> std::string farkas_sentence(const PolyhedralModel<S>& m, const ModeExclusion<S>& e);
+
+/// A pair of Γ outside Γ̃ in words (achievable with `why`): each way its guard could hold, and the
+/// conditions its Farkas certificate combines there, which cannot hold together.
+template <class S> std::string not_achievable_reason(const ConstraintSet& K, const NotAchievable<S>& na);
 
 }  // namespace rbhd

@@ -164,7 +164,7 @@ template <class S> ResetExplanation<S> explain_reset(const Snapshot<S>& x, Mode 
   ResetExplanation<S> e;
   e.preconditions = explain_domain(x, I);
   for (auto k : K.alpha(J).minus(I).indices())
-    e.preconditions.push_back({"a_" + K[k].name + " = 0 (" + K[k].name + " ∈ " + K.label(J) + ")", S(x.gap[static_cast<Eigen::Index>(k)]),
+    e.preconditions.push_back({"a_" + K[k].name + " = 0 (a normal of the target mode " + K.label(J) + ")", S(x.gap[static_cast<Eigen::Index>(k)]),
                                x.touching(k), false, "(9)", 0});
   if (!std::all_of(e.preconditions.begin(), e.preconditions.end(), [](const auto& c) { return c.holds; })) {
     e.warning = "the preconditions of R_" + K.label(I) + "," + K.label(J) + " fail";
@@ -212,6 +212,24 @@ template <class S> std::string farkas_sentence(const PolyhedralModel<S>& m, cons
   s += " = 0";
   if (off.empty()) return s + " the left-hand side is 0 (a Farkas certificate, (1))";
   return s + " and " + off + " ≥ 0 (weights ≤ 0) the left-hand side is ≤ 0 (a Farkas certificate, (1))";
+}
+
+template <class S> std::string not_achievable_reason(const ConstraintSet& K, const NotAchievable<S>& na) {
+  std::string s = "no state of D_" + K.label(na.from) + " is in G_" + K.label(na.from) + "," + K.label(na.to);
+  if (na.tried.empty()) return s + ": no configuration touches exactly the normals of " + K.label(na.to) + " with the others apart";
+  s += ":";
+  for (std::size_t t = 0; t < na.tried.size(); ++t) {
+    const Refutation<S>& f = na.tried[t];
+    s += std::string(t ? ";" : "") + " " + (f.kind == Case::impulsive ? "impulsive" : "non-impulsive") + " at touching {" +
+         K.label(f.touching) + "}, scope {" + K.label(f.scope) + "}" + (f.candidate ? ", candidate " + K.label(*f.candidate) : ", no velocity") +
+         ": ";
+    std::string rows;
+    std::size_t count = 0;
+    for (Eigen::Index i = 0; i < f.certificate.size(); ++i)
+      if (f.certificate[i] != S(0)) rows += (count++ ? ", " : "") + f.rows[static_cast<std::size_t>(i)];
+    s += count == 0 ? "no certificate found" : count == 1 ? rows + " is false there (its left-hand side is a constant)" : rows + " cannot hold together";
+  }
+  return s;
 }
 
 }  // namespace rbhd
