@@ -77,7 +77,7 @@ void guard_line(const PolyhedralModel<Q>& model, const char* title, Mode I, cons
             << ", scope {" << K.label(g.scope) << "}\n    admissible:";
   for (const auto& c : g.admissible)
     std::cout << " " << K.label(c.mode) << (g.kind == Case::impulsive ? " with P̂ = " : " with λ = ") << vec_text(c.force)
-              << (g.kind == Case::impulsive ? ", qd⁺ = " : ", q̈ = ") << vec_text(c.motion);
+              << (g.kind == Case::impulsive ? ", qd⁺ = " : ", q̈ = ") << vec_text(c.motion) << ", margin " << (c.margin ? to_string(*c.margin) : "—");
   std::cout << "\n    stays in " << K.label(I) << ": " << (g.stays ? "yes" : "no")
             << "; in the outlet G_" << K.label(I) << ": " << (g.outlet ? "yes" : "no") << "\n";
   why_line(e, K);

@@ -185,10 +185,16 @@ TYPED_TEST(Explain, NotAchievableUnderGravity) {
   EXPECT_EQ(A.not_achievable.size(), Gamma.size() - A.transitions.size());
   for (const auto& t : A.transitions) {
     ASSERT_TRUE(t.margin.has_value());
-    const std::string pair = this->K.label(t.from) + "," + this->K.label(t.to);
-    if constexpr (ScalarTraits<S>::is_exact) EXPECT_GE(*t.margin, S(0)) << pair;
-    if (pair == "0,12") EXPECT_GT(*t.margin, S(0));
-    if (pair == "2,23") EXPECT_TRUE(same<S>(*t.margin, S(0)));
+    const std::string name = this->K.label(t.from) + "," + this->K.label(t.to);
+    if constexpr (ScalarTraits<S>::is_exact) {
+      EXPECT_GE(*t.margin, S(0)) << name;
+    }
+    if (name == "0,12") {
+      EXPECT_GT(*t.margin, S(0));
+    }
+    if (name == "2,23") {
+      EXPECT_TRUE(same<S>(*t.margin, S(0)));
+    }
   }
   bool found = false;
   for (const auto& na : A.not_achievable) {
