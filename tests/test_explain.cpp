@@ -214,5 +214,27 @@ TYPED_TEST(Explain, NotAchievableUnderGravity) {
   EXPECT_TRUE(found);
 }
 
+// A scope of more than max_explained_candidates candidates is refused with a coded error, while the
+// guard itself (its pruned search) answers: 13 walls a_k = x + k·y through the origin, all impacted.
+TEST(ExplainLimits, LargeScopesAreRefused) {
+  ConstraintSet K;
+  Mat<rational> C(13, 2);
+  for (int k = 0; k < 13; ++k) {
+    K.add_normal(std::to_string(k));
+    C(k, 0) = rational(1);
+    C(k, 1) = rational(k);
+  }
+  const PolyhedralModel<rational> model(K, Mat<rational>(Mat<rational>::Identity(2, 2)), C, Vec<rational>(Vec<rational>::Zero(13)));
+  const Snapshot<rational> x = snapshot(model, state<rational>({"0", "0"}, {"-1", "0"}));
+  try {
+    explain_guard(x, Mode());
+    ADD_FAILURE() << "a scope of 8192 candidates was explained";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.code()), "not_supported");
+    EXPECT_NE(std::string(e.what()).find("8192"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(guard(x, Mode()).admissible.empty());
+}
+
 }  // namespace
 }  // namespace rbhd::testing
