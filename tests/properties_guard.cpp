@@ -2,9 +2,13 @@
 // (proofs/guard_search.md, proofs/frictionless_unique.md): on random frictionless systems (n ≤ 4)
 // and random frictional point masses in 2-D and 3-D, at impacts, at rest and at any velocity, in
 // rational — the same case, scope, admissible candidates in the same order with the same slips,
-// witnesses (forces, motions), uniqueness flags and margins, the same next modes, outlet and trends.
+// witnesses (forces, motions), uniqueness flags and margins, the same next modes, outlet and trends;
+// and the explanation of every candidate (explain_guard) gives the same answer.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <optional>
 
 #include "generators.hpp"
 #include "guard_compare.hpp"
@@ -18,6 +22,20 @@ void same_guard(const RandomSystem& s) {
   const Snapshot<Q> x = snapshot(s.m(), s.x, Input<Q>{Q(0), s.u});
   const GuardResult<Q> e = guard_by_enumeration(x, s.I);
   for (const GuardResult<Q>& g : {guard_by_search(x, s.I), guard(x, s.I)}) RC_ASSERT(guard_difference(g, e) == "");
+  // The explanation (rbhd/hybrid/explain.hpp) answers as the enumeration, and with a unique force its
+  // conditions decide each candidate; a scope beyond its limit is refused, never answered wrongly.
+  std::optional<GuardExplanation<Q>> ex;
+  try {
+    ex = explain_guard(x, s.I);
+  } catch (const Error& err) {
+    RC_ASSERT(std::string(err.code()) == "not_supported");
+  }
+  if (ex) {
+    RC_ASSERT(guard_difference(ex->result, e) == "");
+    for (const auto& c : ex->candidates)
+      if (c.force_unique)
+        RC_ASSERT(c.admissible == std::all_of(c.conditions.begin(), c.conditions.end(), [](const auto& d) { return d.holds; }));
+  }
   RC_CLASSIFY(e.kind == Case::impulsive, "impact");
   RC_CLASSIFY(e.admissible.size() != 1, "empty or several");
   RC_CLASSIFY(e.scope.size() >= 4, "scope of 4+ rows");
