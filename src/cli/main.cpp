@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   // A mode may come as several words: the shell expands --mode {L,Lt} to --mode L Lt.
   std::vector<std::string> mode, from, to;
   std::vector<std::string> params;
-  bool as_json = false;
+  bool as_json = false, explain = false, why = false;
   const auto common = [&](CLI::App* c) {
     c->add_option("model", model_path, "model file (JSON)")->required();
     c->add_option("--scalar", scalar, "auto (default: rational for modes, transitions and achievable of a polyhedral model, "
@@ -71,10 +71,12 @@ int main(int argc, char** argv) {
                 "  e.g. echo '{\"op\":\"modes\"}' | rbhd query examples/models/chapter.json"}};
   for (const auto& [name, what] : whole)
     if (want(name)) common(app.add_subcommand(name, what));
+  if (want("modes")) app.get_subcommand("modes")->add_flag("--explain", explain, "read each excluded set's Farkas certificate as a sentence");
   if (want("achievable")) {
     auto* ach = app.add_subcommand("achievable", "Γ̃: the transitions of Γ some state takes under the input u, each with a "
                                                  "witness state.\n  e.g. rbhd achievable examples/models/chapter.json --u 0,-10");
     common(ach), input(ach);
+    ach->add_flag("--why", why, "for each pair of Γ outside Γ̃: the conditions no state meets, with their Farkas certificate");
   }
   const char* mode_help = "the mode: constraint names comma-separated (BL,BLt, or {BL,BLt}, which the shell passes as BL BLt), "
                           "{} for the empty mode; in the chapter's notation (one-character names) also 12 and 0";
@@ -90,6 +92,8 @@ int main(int argc, char** argv) {
     auto* c = app.add_subcommand(name, what);
     common(c), state(c), c->add_option("--mode", mode, mode_help)->required();
     if (std::string(name) != "domain") input(c);
+    if (std::string(name) != "flow")
+      c->add_flag("--explain", explain, "every condition with its value and equation (guard: every candidate of the scope)");
   }
   if (want("reset")) {
     auto* rst = app.add_subcommand("reset", "the reset R_{I,J} (9): the post-impact velocity qd⁺ and the impulse P̂ into mode "
@@ -97,6 +101,8 @@ int main(int argc, char** argv) {
     common(rst), state(rst);
     rst->add_option("--from", from, std::string("the mode before the impact; ") + mode_help)->required();
     rst->add_option("--to", to, "the mode after it, as --from")->required();
+    rst->add_flag("--explain", explain, "the preconditions, and whether the state is in G_{I,J} (then --u, --t: the guard's input)");
+    input(rst);
   }
   std::string until, tol, max_step, output_step, csv, svg, zeno;
   std::size_t max_events = 0;
@@ -199,6 +205,8 @@ int main(int argc, char** argv) {
   if (!qd.empty()) req["qd"] = numbers(qd);
   if (!u.empty()) req["u"] = numbers(u);
   if (!t.empty()) req["t"] = t;
+  if (explain) req["explain"] = true;
+  if (why) req["why"] = true;
   if (op == "simulate") {
     req["until"] = until;
     if (!tol.empty()) req["tol"] = tol;
@@ -249,6 +257,7 @@ int main(int argc, char** argv) {
     std::cout << a.dump() << "\n";
   } else if (a["ok"].get<bool>()) {
     rbhd::cli::print_text(op, a, oracle->spec().K, oracle->spec().polyhedral());
+    if (explain || why) rbhd::print_explanation(std::cout, op, a, oracle->spec().K);
   } else {
     std::cerr << "rbhd: " << a["error"]["code"].get<std::string>() << ": " << a["error"]["message"].get<std::string>() << "\n";
   }

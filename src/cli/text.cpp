@@ -98,7 +98,7 @@ void print_text(const std::string& op, const json& a, const ConstraintSet& K, bo
       o << "  " << label(K, t["from"]) << " → " << label(K, t["to"]);
       if (t.contains("case"))
         o << "  " << t["case"].get<std::string>() << ", witness q = " << vec_text(t["witness"]["q"])
-          << ", qd = " << vec_text(t["witness"]["qd"]);
+          << ", qd = " << vec_text(t["witness"]["qd"]) << ", margin " << (t["margin"].is_string() ? t["margin"].get<std::string>() : t["margin"].dump());
       o << "\n";
     }
   } else if (op == "domain") {
@@ -119,7 +119,8 @@ void print_text(const std::string& op, const json& a, const ConstraintSet& K, bo
     for (const auto& c : a["admissible"])
       o << "  " << label(K, c["mode"]) << (c["slip"].empty() ? "" : " slip " + map_text(c["slip"])) << ": "
         << (iv ? "P̂: " : "λ: ") << map_text(c[iv ? "impulse" : "lambda"]) << (iv ? ", qd⁺ = " : ", q̈ = ")
-        << vec_text(c[iv ? "qd_plus" : "qdd"]) << (c["force_unique"].get<bool>() ? "" : " (force not unique)") << "\n";
+        << vec_text(c[iv ? "qd_plus" : "qdd"]) << (c["force_unique"].get<bool>() ? "" : " (force not unique)")
+        << ", margin " << (c["margin"].is_string() ? c["margin"].get<std::string>() : c["margin"].dump()) << "\n";
     if (a["admissible"].empty()) o << "  none: no admissible mode (inconsistent)\n";
     o << "stays: " << (a["stays"].get<bool>() ? "yes" : "no") << ", outlet: " << (a["outlet"].get<bool>() ? "yes" : "no") << "\n";
     const int order = a["trend_order"].get<int>();

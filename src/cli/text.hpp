@@ -29,4 +29,6 @@ void print_text(const std::string& op, const nlohmann::json& a, const Constraint
 namespace rbhd {
 /// `rbhd compare`'s report (src/cli/compare_text.cpp).
 void print_compare(std::ostream& o, const nlohmann::json& answer, const ConstraintSet& K);
+/// The explanation of an answer asked with --explain or --why (src/cli/explain_text.cpp).
+void print_explanation(std::ostream& o, const std::string& op, const nlohmann::json& answer, const ConstraintSet& K);
 }  // namespace rbhd

@@ -4,7 +4,7 @@
 
 namespace rbhd::oracle {
 
-template <class S, class R, class W> void modes_op(Context& c, std::string_view op, const R&, W& w) {
+template <class S, class R, class W> void modes_op(Context& c, std::string_view op, const R& r, W& w) {
   const ConstraintSet& K = c.spec.K;
   std::vector<Mode> list;
   const ModeSet<S>* exact = nullptr;       // polyhedral: 𝒥 with Farkas certificates
@@ -31,10 +31,12 @@ template <class S, class R, class W> void modes_op(Context& c, std::string_view 
     w.key("exact"), w.boolean(exact && exact->exact);
     w.key("excluded"), w.begin_array();
     if (exact) {
+      const bool explain = r.flag("explain", false);  // the certificate read as a sentence
       for (const auto& e : exact->excluded) {
         w.begin_object();
         w.key("farkas"), numbers(w, e.farkas);
         w.key("normals"), names(w, e.normals);
+        if (explain) w.key("sentence"), w.string(farkas_sentence(c.polyhedral<S>(op), e));
         w.end_object();
       }
     } else {
@@ -72,9 +74,13 @@ template <class S, class R, class W> void modes_op(Context& c, std::string_view 
 
 template <class S, class R, class W> void achievable_op(Context& c, const R& r, W& w) {
   AchievableSet<S> A;
+  const bool why = r.flag("why", false);  // the reason for each pair of Γ outside Γ̃ (polyhedral models)
+  RBHD_THROW_UNLESS(!why || c.spec.polyhedral(), "not_supported",
+                    "achievable: why needs a polyhedral model (otherwise Γ̃ is a lower bound from a witness search, "
+                    "and a pair it misses has no proof of absence)");
   if (c.spec.polyhedral()) {
     const Input<S> in = c.input<S>(r);
-    A = achievable(c.polyhedral<S>("achievable"), in);
+    A = achievable(c.polyhedral<S>("achievable"), in, why);
   } else {  // a lower bound, by the guard at searched states (rbhd/solve/witness.hpp)
     const SearchedModes<double>& found = c.search();
     std::vector<Mode> list;
@@ -88,6 +94,9 @@ template <class S, class R, class W> void achievable_op(Context& c, const R& r, 
     w.begin_object();
     w.key("case"), w.string(t.kind == Case::impulsive ? "impulsive" : "non-impulsive");
     w.key("from"), names(w, t.from);
+    w.key("margin");
+    if (t.margin) w.number(*t.margin);
+    else w.null();
     w.key("to"), names(w, t.to);
     w.key("witness"), w.begin_object();
     w.key("q"), numbers(w, t.q);
@@ -98,6 +107,38 @@ template <class S, class R, class W> void achievable_op(Context& c, const R& r, 
   w.end_array();
   w.key("count"), w.unsigned_integer(A.transitions.size());
   w.key("exact"), w.boolean(A.exact);
+  if (why) {
+    w.key("not_achievable"), w.begin_array();
+    for (const NotAchievable<S>& na : A.not_achievable) {
+      w.begin_object();
+      w.key("certificate"), w.begin_array();
+      for (const Refutation<S>& f : na.tried) {
+        w.begin_object();
+        w.key("candidate");
+        if (f.candidate) names(w, *f.candidate);
+        else w.null();
+        w.key("case"), w.string(f.kind == Case::impulsive ? "impulsive" : "non-impulsive");
+        w.key("scope"), names(w, f.scope);
+        w.key("terms"), w.begin_array();
+        for (Eigen::Index i = 0; i < f.certificate.size(); ++i) {
+          if (f.certificate[i] == S(0)) continue;
+          w.begin_object();
+          w.key("condition"), w.string(f.rows[static_cast<std::size_t>(i)]);
+          w.key("multiplier"), w.number(f.certificate[i]);
+          w.end_object();
+        }
+        w.end_array();
+        w.key("touching"), names(w, f.touching);
+        w.end_object();
+      }
+      w.end_array();
+      w.key("from"), names(w, na.from);
+      w.key("reason"), w.string(not_achievable_reason(c.spec.K, na));
+      w.key("to"), names(w, na.to);
+      w.end_object();
+    }
+    w.end_array();
+  }
   w.key("scalar"), w.string(ScalarTraits<S>::name);
   w.end_object();
 }

@@ -50,13 +50,13 @@ template <class S, class R, class W> void answer_op(Context& c, std::string_view
 std::string_view fields_of(std::string_view op) {
   static const std::pair<std::string_view, std::string_view> fields[] = {
       {"check", ""},
-      {"modes", ""},
+      {"modes", "explain"},
       {"transitions", ""},
-      {"achievable", "u t"},
-      {"domain", "mode q qd"},
+      {"achievable", "u t why"},
+      {"domain", "mode q qd explain"},
       {"flow", "mode q qd u t slip"},
-      {"reset", "from to q qd slip"},
-      {"guard", "mode q qd u t max_trend_order"},
+      {"reset", "from to q qd slip explain u t"},
+      {"guard", "mode q qd u t max_trend_order explain"},
       {"simulate", "mode q qd u t until tol max_step output_step samples max_events trajectory drift zeno_width zeno"},
       {"compare", "csv rows columns mode u t gap_tol vel_tol tol trajectory"}};
   for (const auto& [name, list] : fields)
