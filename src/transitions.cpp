@@ -1,13 +1,9 @@
-#include "rbhd/hybrid/modes.hpp"
+// Γ (chapter eq. 2), rbhd/hybrid/transitions.hpp.
+#include "rbhd/hybrid/transitions.hpp"
 
 #include <algorithm>
 
 namespace rbhd {
-
-bool chapter_order(Mode a, Mode b) {
-  if (a.size() != b.size()) return a.size() < b.size();
-  return a.indices() < b.indices();
-}
 
 std::vector<Transition> transitions(const std::vector<Mode>& modes) {
   std::vector<Transition> r;

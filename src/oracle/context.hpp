@@ -8,7 +8,7 @@
 
 #include "rbhd/io/expression_model.hpp"
 #include "rbhd/rbhd.hpp"
-#include "rbhd/solve/witness.hpp"
+#include "rbhd/hybrid/witness.hpp"
 
 #include <functional>
 #include <optional>
@@ -52,7 +52,7 @@ struct Context {
     Models<S>& m = get<S>();
     return m.polyhedral ? f(*m.polyhedral) : f(*m.expressions);
   }
-  /// 𝒥 of a nonlinear model by the witness search over its configuration box (rbhd/solve/witness.hpp).
+  /// 𝒥 of a nonlinear model by the witness search over its configuration box (rbhd/hybrid/witness.hpp).
   const SearchedModes<double>& search();
 
   /// A request's state (q, qd) and input (t, u).

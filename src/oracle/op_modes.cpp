@@ -1,5 +1,5 @@
 // The ops on the whole model: modes 𝒥 (1), transitions Γ (2) and achievable Γ̃ — exact for
-// polyhedral models, by the witness search of rbhd/solve/witness.hpp otherwise ("exact": false).
+// polyhedral models, by the witness search of rbhd/hybrid/witness.hpp otherwise ("exact": false).
 #include "oracle/context.hpp"
 
 namespace rbhd::oracle {
@@ -73,7 +73,7 @@ template <class S, class R, class W> void achievable_op(Context& c, const R& r, 
   if (c.spec.polyhedral()) {
     const Input<S> in = c.input<S>(r);
     A = achievable(c.polyhedral<S>("achievable"), in);
-  } else {  // a lower bound, by the guard at searched states (rbhd/solve/witness.hpp)
+  } else {  // a lower bound, by the guard at searched states (rbhd/hybrid/witness.hpp)
     const SearchedModes<double>& found = c.search();
     std::vector<Mode> list;
     for (const auto& x : found.modes) list.push_back(x.first);

@@ -1,4 +1,4 @@
-// rbhd — the modes 𝒥 (chapter eq. 1) and the transitions Γ (eq. 2).
+// rbhd — the modes 𝒥 (chapter eq. 1); the transitions Γ (eq. 2) are rbhd/hybrid/transitions.hpp.
 #pragma once
 
 #include "rbhd/model/polyhedral.hpp"
@@ -43,15 +43,10 @@ template <class S> struct ModeSet {
 /// certificate per minimal excluded normal set. Supersets of an infeasible set are infeasible too.
 template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m);
 
-struct Transition {
-  Mode from, to;
-  friend bool operator==(const Transition&, const Transition&) = default;
-};
-
-/// Γ = {(I, J) ∈ 𝒥² : I ≠ J, I ∪ J ∈ 𝒥} (eq. 2), ordered by I then J in 𝒥's order.
-std::vector<Transition> transitions(const std::vector<Mode>& modes);
-
 /// The chapter's order of modes: by size, then lexicographically by constraint indices.
-bool chapter_order(Mode a, Mode b);
+inline bool chapter_order(Mode a, Mode b) {
+  if (a.size() != b.size()) return a.size() < b.size();
+  return a.indices() < b.indices();
+}
 
 }  // namespace rbhd

@@ -9,6 +9,7 @@
 #include "rbhd/hybrid/modes.hpp"
 #include "rbhd/hybrid/reset.hpp"
 #include "rbhd/hybrid/scope.hpp"
+#include "rbhd/hybrid/transitions.hpp"
 
 namespace rbhd {
 

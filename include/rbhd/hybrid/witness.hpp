@@ -12,6 +12,7 @@
 #include "rbhd/hybrid/achievable.hpp"
 #include "rbhd/hybrid/guard.hpp"
 #include "rbhd/hybrid/modes.hpp"
+#include "rbhd/hybrid/transitions.hpp"
 #include "rbhd/model/model.hpp"
 #include "rbhd/solve/linear.hpp"
 

@@ -1,0 +1,19 @@
+// rbhd — the transitions Γ (chapter eq. 2): the pairs of modes a state can move between, J ⊂ I or
+// I ⊂ J with I ∪ J a mode. Which of them some state takes is achievable.hpp (Γ̃).
+#pragma once
+
+#include "rbhd/core/constraints.hpp"
+
+#include <vector>
+
+namespace rbhd {
+
+struct Transition {
+  Mode from, to;
+  friend bool operator==(const Transition&, const Transition&) = default;
+};
+
+/// Γ = {(I, J) ∈ 𝒥² : I ≠ J, I ∪ J ∈ 𝒥} (eq. 2), ordered by I then J in the order of `modes` (𝒥's).
+std::vector<Transition> transitions(const std::vector<Mode>& modes);
+
+}  // namespace rbhd
