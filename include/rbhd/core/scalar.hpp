@@ -7,6 +7,7 @@
 
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/multiprecision/cpp_int.hpp>
+#include <boost/math/special_functions/detail/unchecked_factorial.hpp>
 #include <Eigen/Core>
 #include <boost/multiprecision/eigen.hpp>
 
@@ -21,6 +22,20 @@ template <class C>
   requires std::is_void_v<typename C::const_iterator>
 struct is_byte_container_imp<C, true> : boost::false_type {};
 }  // namespace boost::multiprecision::detail
+
+// docs/platform.md pitfall 9: Boost.Math fills its table of factorials for every multiprecision type
+// it is instantiated for before main (parsing 100 decimal strings per type: 2.4 million instructions,
+// most of a short run's start-up). The table is a function-local static, initialised on first use and
+// thread-safe in C++11, so the eager initialiser is left out for the two floating scalars.
+namespace boost::math {
+#define RBHD_LAZY_FACTORIALS(T)                   \
+  template <> struct unchecked_factorial_initializer<T> { \
+    static void force_instantiate() {}            \
+  };
+RBHD_LAZY_FACTORIALS(boost::multiprecision::cpp_bin_float_50)
+RBHD_LAZY_FACTORIALS(boost::multiprecision::cpp_bin_float_100)
+#undef RBHD_LAZY_FACTORIALS
+}  // namespace boost::math
 
 namespace rbhd {
 
