@@ -251,6 +251,83 @@ TYPED_TEST(SimulateBodies, BarTiltedAtEveryTolerance) {
   }
 }
 
+/// The impact times of a rocking block (half-width w, half-height h) released at rest on L at tilt θ₀, at
+/// the default tolerance.
+template <class S> Simulation<S> rock(const char* w, const char* h, const char* theta0, const S& until) {
+  using std::cos;
+  using std::sin;
+  const ModelSpec spec = load_model(model_path("rocking_block.json"), {{"w", w}, {"h", h}});
+  const S theta = v<S>(theta0), half_width = v<S>(w), half_height = v<S>(h);
+  const State<S> x0{vs<S>({S(0), S(half_width * sin(theta) + half_height * cos(theta)), theta}), vs<S>({S(0), S(0), S(0)})};
+  return simulate(ExpressionModel<S>(spec), spec.K.mode({"L", "Lt"}), x0, {}, until);
+}
+
+/// Every event time of r within `bound` relative of the references, and at least `least` of them.
+template <class S>
+void expect_times(const char* scene, const Simulation<S>& r, const std::vector<const char*>& reference, std::size_t least,
+                  const char* bound) {
+  ASSERT_GE(r.events.size(), least) << r.message;
+  S worst = S(0);
+  for (std::size_t i = 0; i < r.events.size() && i < reference.size(); ++i) {
+    const S t = v<S>(reference[i]), error = S(abs_value(S(r.events[i].t - t)) / t);
+    EXPECT_LE(error, v<S>(bound)) << "event " << i << ": " << to_string(r.events[i].t) << " against " << reference[i];
+    worst = std::max(worst, error);
+  }
+  ::testing::Test::RecordProperty(scene, to_string(worst));  // the largest relative error, in the XML output
+}
+
+// proofs/simulate_method.md (h): the impact times of two rocking blocks at the default tolerance against
+// quadrature (proofs/scripts/rocking_quadrature.py w h θ₀, 60 digits). The target is 2e-15
+// relative in double and 1e-45 in mp50; today's double errors (measured at 9855aac) are the integrator's
+// global error and grow arc by arc, to 3.0e-13 at the 12th impact: these bounds hold them with a margin
+// of about 3, so that a change that makes them worse fails. In double only: the mp50 runs take minutes
+// (measured with this test typed on mp50 over the first two impacts: 1.0e-46 and 7.5e-42).
+TEST(SimulateEventTimes, RockingBlocksInDouble) {
+  using S = double;
+  expect_times("block", rock<S>("1/2", "1", "0.1", 1.46),
+               {"0.2863055496181893606793236355221188497812390780133936534",
+                "0.6552270496432814177978067769327138954478528245048725337",
+                "0.9047600574018229508906303829022453576711677371367156669",
+                "1.0767219536691614223360067522024212336448602411042604913",
+                "1.1962061919981414803875161183618446183494056158478234954",
+                "1.2795466640292700382063721290080431164582902915411741078",
+                "1.3377836659248673492526627067099327879314328924068384997",
+                "1.3785149864441241889566790747027636672237894517467854695",
+                "1.4070150787820784711781224164813483129488801030513861889",
+                "1.4269610899237625912142541308876122699619969312726273882",
+                "1.4409219081946961608182592167424952446522594468241303029",
+                "1.4506940045139527139255043231644900950384470567628040317"}, 6, "1e-12");
+  // rocking_quadrature.py 0.3 1.2 0.2 (80 working digits: these 50 digits agree with 60 to 1e-46), a slender
+  // block (Housner's ratio 0.912); measured 5.5e-15, 5.8e-14,
+  // 3.7e-14, 2.3e-14
+  expect_times("slender_block", rock<S>("3/10", "6/5", "0.2", 4.0),
+               {"0.9763150501977092489949995442924929612868834166321",
+                "2.1710839623249246359995407719664101946896719827819",
+                "3.1162466345780507349328345950527627576609349810655",
+                "3.908465936606380514491857929125062614526104690862",
+                "4.5907488693512134453026023052649642826733429545111",
+                "5.1876996082349399313241411850064562355398807302603",
+                "5.7153710556804168398422268097913491742696170091727",
+                "6.1851322331062275763365691345051509574488323860629",
+                "6.6055005228150528838747884293768734810958504274333",
+                "6.983122614550278694048741955519669943803244164866",
+                "7.32334729382226299185281141072470957691836712951",
+                "7.6305824420285549911876386295958770061810190772155"}, 4, "2e-13");
+}
+
+// The pendulum on the wall released from rest at θ = −4/5 hits the wall at sin θ = 1/2, stops and lifts
+// off at once: t₁ = (K(k²) + F(φ₁ | k²))/ω in closed form (proofs/scripts/pendulum_wall_closed_form.py
+// 0.8). Target 2e-15 relative in double, 1e-45 in mp50. Measured 8.8e-16 in double and 1.3e-47 in mp50
+// (until 0.8); in double the error depends on the step sequence: 1.07e-14 with until 2. Bound 3e-14 in double.
+TYPED_TEST(SimulateBodies, PendulumOnTheWallToTheLastDigit) {
+  using S = TypeParam;
+  const auto r = run<S>("pendulum_wall.json", {}, {vs<S>({v<S>("-4/5")}), vs<S>({S(0)})}, constant(vs<S>({S(0)})), v<S>("0.8"));
+  ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
+  ASSERT_EQ(sequence("pendulum_wall.json", r), (std::vector<std::string>{"0>wall", "wall>0"}));
+  const char* t1 = "0.757337454424024967059181969862115327079213892704448309";
+  expect_times("pendulum", r, {t1, t1}, 2, std::is_same_v<S, double> ? "3e-14" : "1e-45");
+}
+
 // Convergence on a constrained nonlinear arc (rocking about L): the error of the second impact time
 // falls with the tolerance, also when the state is projected back onto the constraints after every
 // step (drift = 0) — the projection does not lower the order.

@@ -9,12 +9,13 @@ t₁ = ∫_{α−θ₀}^{α} dψ / √(2k(cos(α−θ₀) − cos ψ)); after im
 T(Ω) = 2 ∫_{ψ*}^{α} dψ / √(Ω² − 2k(cos ψ − cos α)),  cos ψ* = cos α + Ω²/(2k).
 t∞ = t₁ + Σₙ T(Ωₙ); the tail beyond Ωₙ < 1e-30 ω is bounded by T(Ω) ≤ 2Ω/(k sin α)·(1 + O(Ω²)).
 
-Usage: rocking_quadrature.py w h theta0 [g]   e.g.  0.5 1 0.1   or   0.3 1.2 0.2
+Usage: rocking_quadrature.py w h theta0 [g] [working digits, default 100]   e.g.  0.5 1 0.1   or   0.3 1.2 0.2
+The times are printed to 60 digits; at 100 working digits they agree with 120 to 57 (0.5 1 0.1).
 """
 import sys
 from mpmath import mp, mpf, sqrt, cos, sin, atan, acos, quad
 
-mp.dps = 60
+mp.dps = int(sys.argv[5]) if len(sys.argv) > 5 else 100  # 60 digits: the 1/√ endpoints cost ~15 of them
 w, h, theta0 = (mpf(x) for x in sys.argv[1:4])
 g = mpf(sys.argv[4]) if len(sys.argv) > 4 else mpf("9.81")
 d = sqrt(w * w + h * h)
@@ -39,5 +40,5 @@ while Om > omega * mpf("1e-30"):
 tail = 2 * Om / (k * sin(alpha)) * rho / (1 - rho) * (1 + Om)  # the remaining flights, bounded
 print("rho =", mp.nstr(rho, 20))
 for n, tn in enumerate(times[:12], 1):
-    print(f"t_{n} =", mp.nstr(tn, 25))
+    print(f"t_{n} =", mp.nstr(tn, 60))
 print("t_inf =", mp.nstr(t, 25), " (+ tail <", mp.nstr(tail, 3), ")")

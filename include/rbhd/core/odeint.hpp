@@ -62,19 +62,4 @@ template <class S, class F> void with_dense_stepper(const S& tol, const S& max_s
   }
 }
 
-/// x(t1) from x(t0) by the same method as with_dense_stepper's, with error control and without dense
-/// output: the steps end at the stepper's own points, where the method has its full order (an event's
-/// refinement, proofs/simulate_method.md (h)). The first step tried is the whole of [t0, t1].
-template <class S, class System> void integrate_to(const S& tol, System&& rhs, std::vector<S>& x, const S& t0, const S& t1) {
-  using namespace boost::numeric::odeint;
-  using V = std::vector<S>;
-  if (!(t0 < t1)) return;
-  if constexpr (std::is_same_v<S, double>) {
-    integrate_adaptive(make_controlled(tol, tol, runge_kutta_dopri5<V, S, V, S>()), rhs, x, t0, t1, S(t1 - t0));
-  } else {
-    bulirsch_stoer<V, S, V, S> stepper(tol, tol, S(1), S(1));
-    integrate_adaptive(stepper, rhs, x, t0, t1, S(t1 - t0));
-  }
-}
-
 }  // namespace rbhd::detail

@@ -18,7 +18,6 @@
 #include "rbhd/hybrid/simulate.hpp"
 #include "rbhd/hybrid/simulate/locate.hpp"
 #include "rbhd/hybrid/simulate/projection.hpp"
-#include "rbhd/hybrid/simulate/refine.hpp"
 #include "rbhd/hybrid/simulate/watch.hpp"
 #include "rbhd/hybrid/simulate/zeno.hpp"
 
@@ -175,9 +174,8 @@ template <Model Mdl> class Execution {
                           "at t = " << to_string(found->t) << " the guard keeps mode " << K_.label(r_.mode) << " while its flow's "
                                     << to_string(w[found->watch].cause) << " of '" << K_[w[found->watch].constraint].name
                                     << "' crosses zero at once");
-        State<S> x = found->t > start.t && has_derivative(w[found->watch]) ? refined(*found, start, tb, w, rhs) : dense(found->t);
         record_until(next_output, found->t, dense);
-        event(*found, std::move(x), w, b, dense);
+        event(*found, dense(found->t), w, b, dense);
         return;
       }
       record_until(next_output, tb, dense);
@@ -207,25 +205,6 @@ template <Model Mdl> class Execution {
       start = probe_at(tb, x, w);
       report_progress();
     }
-  }
-
-  /// The last digits of a crossing located inside a step (refine.hpp; proofs/simulate_method.md (h)):
-  /// Newton on the watched function along states reached from the step's start `start`; `found.t`
-  /// becomes the refined time, and its state is returned.
-  template <class Rhs> State<S> refined(Found<S>& found, const Probe<S>& start, const S& tb, const std::vector<Watch>& w, const Rhs& rhs) {
-    const std::size_t i = found.watch;
-    const auto reach = [&](const S& t) {
-      Vector y = join(start.x);
-      integrate_to(o_.tol, rhs, y, start.t, t);
-      return split(y);
-    };
-    const auto watched = [&](const S& t, const State<S>& x) {
-      const Probe<S> p = probe_at(t, x, w);
-      return std::pair<S, S>{p.g[i], p.dg[i]};
-    };
-    auto [t, x] = refine(found.t, start.t, tb, reach, watched);
-    found.t = t;
-    return std::move(x);
   }
 
   /// The event `found` of watch set `w` with state x, in the piece that ended at probe `b`: the state
