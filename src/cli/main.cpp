@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
     common(sim), state(sim), input(sim);
     sim->add_option("--mode", mode, std::string("the initial mode: ") + mode_help)->required();
     sim->add_option("--until", until, "final time")->required();
-    sim->add_option("--tol", tol, "integration tolerance (default 1e-14 double, 1e-47 mp50, 1e-97 mp100)");
+    sim->add_option("--tol", tol, "integration tolerance (default 1e-15 double, 1e-47 mp50, 1e-97 mp100)");
     sim->add_option("--zeno", zeno, "at accumulating impacts: stop (default) or continue past t∞ from the limit")
         ->check(CLI::IsMember({"stop", "continue"}));
     sim->add_flag("--progress", progress, "print the time reached and the events so far to stderr (default when stderr is a terminal)");

@@ -45,7 +45,7 @@ template <class S> struct AccumulationBracket {
 template <class S> using InputFunction = std::function<Vec<S>(const S& t)>;
 
 template <class S> struct SimulationOptions {
-  S tol = S(0);                ///< relative and absolute tolerance; 0 → 1e-12 (double), 1e-40 (mp50), 1e-80 (mp100)
+  S tol = S(0);                ///< relative and absolute tolerance; 0 → 1e-15 (double), 1e-47 (mp50), 1e-97 (mp100)
   S max_step = S(0);           ///< largest integration step; 0 → no limit
   int samples = 8;             ///< pieces of each step examined for sign changes and minima
   std::size_t max_steps = 2'000'000;
