@@ -1,6 +1,5 @@
-#include "rbhd/io/model_file.hpp"
-
-#include <nlohmann/json.hpp>
+// Reading a model file: the top level (docs/model-format.md §1–§7, §10, §11), the polyhedral test (§12).
+#include "model_reader.hpp"
 
 #include <fstream>
 #include <set>
@@ -8,7 +7,8 @@
 
 namespace rbhd {
 
-using json = nlohmann::json;
+using model_file_detail::depends_on_any;
+using model_file_detail::json;
 
 std::vector<std::string> ModelSpec::names() const {
   std::vector<std::string> r = coordinates;
@@ -25,192 +25,129 @@ std::vector<bool> ModelSpec::coordinate_flags() const {
   return f;
 }
 
-namespace {
+namespace model_file_detail {
 
-/// Flags for a block of names(): [first, first + count).
-std::vector<bool> flags(const ModelSpec& s, std::size_t first, std::size_t count) {
-  std::vector<bool> f(s.names().size(), false);
-  for (std::size_t i = first; i < first + count; ++i) f[i] = true;
-  return f;
+Expression Reader::configuration(const json& j, const std::string& field) const {
+  Expression e = expression(j, field);
+  const auto n = static_cast<std::size_t>(spec_.n());
+  if (depends_on_any(e, flags(spec_, n, n + spec_.inputs.size())) || e.depends_on(names_.size() - 1))
+    fail("model_invalid", field, "may depend only on the coordinates and parameters");
+  return e;
 }
 
-bool depends_on_any(const Expression& e, const std::vector<bool>& which) {
-  for (std::size_t i = 0; i < which.size(); ++i)
-    if (which[i] && e.depends_on(i)) return true;
-  return false;
+Expression Reader::constant(const json& j, const std::string& field) const {
+  Expression e = expression(j, field);
+  if (depends_on_any(e, flags(spec_, 0, names_.size() - spec_.parameter_names.size() - 1)) || e.depends_on(names_.size() - 1))
+    fail("model_invalid", field, "may depend only on parameters");
+  return e;
 }
 
-class Reader {
- public:
-  Reader(ModelSpec& spec, std::string source) : spec_(spec), source_(std::move(source)) {}
+std::vector<Expression> Reader::point(const json& j, const std::string& field, std::size_t count) const {
+  const bool ok = j.is_array() && (count ? j.size() == count : j.size() == 2 || j.size() == 3);
+  if (!ok)
+    fail("dimension_mismatch", field, count ? "must have " + std::to_string(count) + " entries" : "must have 2 or 3 entries (a point in the plane or in space)");
+  std::vector<Expression> r;
+  for (std::size_t i = 0; i < j.size(); ++i) r.push_back(configuration(j[i], field + "[" + std::to_string(i) + "]"));
+  return r;
+}
 
-  [[noreturn]] void fail(const std::string& code, const std::string& field, const std::string& what) const {
-    throw Error(code, source_ + ": " + field + ": " + what);
-  }
-
-  std::string text(const json& j, const std::string& field) const {
-    if (j.is_string()) return j.get<std::string>();
-    if (j.is_number()) return j.dump();  // integers exactly; decimals as their shortest text
-    fail("model_invalid", field, "expected a string or a number, got " + std::string(j.type_name()));
-  }
-
-  Expression expression(const json& j, const std::string& field) const {
-    return Expression::parse(text(j, field), names_, source_ + ": " + field);
-  }
-
-  std::vector<std::string> name_list(const json& root, const char* key, bool required) const {
-    std::vector<std::string> r;
-    if (!root.contains(key)) {
-      if (required) fail("model_invalid", key, "is required");
-      return r;
-    }
-    const json& a = root.at(key);
-    if (!a.is_array()) fail("model_invalid", key, "must be an array of names");
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const std::string field = std::string(key) + "[" + std::to_string(i) + "]";
-      if (!a[i].is_string() || a[i].get<std::string>().empty()) fail("model_invalid", field, "must be a non-empty name");
-      r.push_back(a[i].get<std::string>());
-    }
+std::vector<std::string> Reader::name_list(const json& root, const char* key, bool required) const {
+  std::vector<std::string> r;
+  if (!root.contains(key)) {
+    if (required) fail("model_invalid", key, "is required");
     return r;
   }
+  const json& a = root.at(key);
+  if (!a.is_array()) fail("model_invalid", key, "must be an array of names");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string field = std::string(key) + "[" + std::to_string(i) + "]";
+    if (!a[i].is_string() || a[i].get<std::string>().empty()) fail("model_invalid", field, "must be a non-empty name");
+    r.push_back(a[i].get<std::string>());
+  }
+  return r;
+}
 
-  void read(const json& root, const std::map<std::string, std::string>& overrides) {
-    if (!root.is_object()) fail("model_invalid", "(top level)", "a model file is a JSON object");
-    static const std::set<std::string> known = {"name", "description", "comment", "coordinates", "parameters",
-                                                "inputs", "mass_matrix", "potential", "forces", "constraints",
-                                                "sliding_friction", "configuration_box"};
-    for (const auto& [key, value] : root.items())
-      if (!known.count(key)) fail("model_invalid", key, "unknown field");
-    spec_.source = source_;
-    spec_.name = root.value("name", "");
-    spec_.description = root.value("description", "");
-    spec_.coordinates = name_list(root, "coordinates", true);
-    if (spec_.coordinates.empty()) fail("model_invalid", "coordinates", "needs at least one coordinate");
-    spec_.inputs = name_list(root, "inputs", false);
-    if (root.contains("parameters")) {
-      if (!root["parameters"].is_object()) fail("model_invalid", "parameters", "must be an object name → value");
-      for (const auto& [key, value] : root["parameters"].items()) {
-        spec_.parameter_names.push_back(key);
-        spec_.parameter_values.push_back(text(value, "parameters." + key));
-      }
-    }
-    for (const auto& [key, value] : overrides) {
-      auto it = std::find(spec_.parameter_names.begin(), spec_.parameter_names.end(), key);
-      if (it == spec_.parameter_names.end()) fail("unknown_name", "--param " + key, "the model has no such parameter");
-      spec_.parameter_values[static_cast<std::size_t>(it - spec_.parameter_names.begin())] = value;
-    }
-    for (std::size_t i = 0; i < spec_.parameter_values.size(); ++i) {
-      try {
-        (void)parse_scalar<rational>(spec_.parameter_values[i]);
-      } catch (const Error& e) {
-        fail("not_a_number", "parameters." + spec_.parameter_names[i], e.what());
-      }
-    }
-    names_ = spec_.names();
-    std::set<std::string> seen;
-    for (const auto& n : names_) {
-      if (n == "t" && &n != &names_.back()) fail("model_invalid", "names", "'t' is reserved for time");
-      if (n == "pi") fail("model_invalid", "names", "'pi' is reserved");
-      if (!seen.insert(n).second) fail("model_invalid", "names", "the name '" + n + "' is used twice");
-    }
-    const auto n = static_cast<std::size_t>(spec_.n());
-    const std::vector<bool> state_free = flags(spec_, n, n + spec_.inputs.size());  // qd and u
-    const std::vector<bool> time = flags(spec_, names_.size() - 1, 1);
-    const auto configuration_only = [&](const Expression& e, const std::string& field) {
-      if (depends_on_any(e, state_free) || depends_on_any(e, time))
-        fail("model_invalid", field, "may depend only on the coordinates and parameters");
-    };
-    // Mass matrix.
-    if (!root.contains("mass_matrix")) fail("model_invalid", "mass_matrix", "is required");
-    const json& M = root["mass_matrix"];
-    if (!M.is_array() || M.size() != n) fail("dimension_mismatch", "mass_matrix", "must have " + std::to_string(n) + " rows");
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!M[i].is_array() || M[i].size() != n)
-        fail("dimension_mismatch", "mass_matrix[" + std::to_string(i) + "]", "must have " + std::to_string(n) + " entries");
-      spec_.mass.emplace_back();
-      for (std::size_t j = 0; j < n; ++j) {
-        const std::string field = "mass_matrix[" + std::to_string(i) + "][" + std::to_string(j) + "]";
-        spec_.mass.back().push_back(expression(M[i][j], field));
-        configuration_only(spec_.mass.back().back(), field);
-      }
-    }
-    spec_.potential = expression(root.value("potential", json("0")), "potential");
-    configuration_only(spec_.potential, "potential");
-    if (root.contains("forces")) {
-      const json& F = root["forces"];
-      if (!F.is_array() || F.size() != n) fail("dimension_mismatch", "forces", "must have " + std::to_string(n) + " entries");
-      for (std::size_t i = 0; i < n; ++i) spec_.forces.push_back(expression(F[i], "forces[" + std::to_string(i) + "]"));
-    } else {
-      for (std::size_t i = 0; i < n; ++i) spec_.forces.push_back(expression(json("0"), "forces"));
-    }
-    // Constraints, in order.
-    if (!root.contains("constraints") || !root["constraints"].is_array())
-      fail("model_invalid", "constraints", "is required, an array");
-    const json& C = root["constraints"];
-    for (std::size_t k = 0; k < C.size(); ++k) {
-      const std::string field = "constraints[" + std::to_string(k) + "]";
-      const json& c = C[k];
-      if (!c.is_object() || !c.contains("name") || !c["name"].is_string())
-        fail("model_invalid", field, "needs a \"name\"");
-      const std::string name = c["name"].get<std::string>();
-      for (const auto& [key, value] : c.items())
-        if (key != "name" && key != "gap" && key != "tangent_of" && key != "row" && key != "friction" && key != "comment")
-          fail("model_invalid", field + "." + key, "unknown field");
-      if (c.contains("gap")) {
-        if (c.contains("tangent_of") || c.contains("row")) fail("model_invalid", field, "a constraint is either normal (gap) or tangential (tangent_of, row)");
-        try {
-          spec_.K.add_normal(name);
-        } catch (const Error& e) {
-          fail(e.code(), field, e.what());
-        }
-        spec_.gap.push_back(expression(c["gap"], field + ".gap"));
-        configuration_only(spec_.gap.back(), field + ".gap");
-        spec_.row.emplace_back();
-        spec_.friction.push_back(expression(json("0"), field));
-        continue;
-      }
-      if (!c.contains("tangent_of") || !c["tangent_of"].is_string() || !c.contains("row"))
-        fail("model_invalid", field, "needs \"gap\" (normal) or \"tangent_of\" and \"row\" (tangential)");
-      try {
-        spec_.K.add_tangential(name, c["tangent_of"].get<std::string>());
-      } catch (const Error& e) {
-        fail(e.code(), field + ".tangent_of", e.what());
-      }
-      const json& r = c["row"];
-      if (!r.is_array() || r.size() != n) fail("dimension_mismatch", field + ".row", "must have " + std::to_string(n) + " entries");
-      spec_.gap.push_back(expression(json("0"), field));
-      spec_.row.emplace_back();
-      for (std::size_t j = 0; j < n; ++j) {
-        spec_.row.back().push_back(expression(r[j], field + ".row[" + std::to_string(j) + "]"));
-        configuration_only(spec_.row.back().back(), field + ".row");
-      }
-      spec_.friction.push_back(expression(c.value("friction", json("0")), field + ".friction"));
-      if (depends_on_any(spec_.friction.back(), flags(spec_, 0, names_.size() - spec_.parameter_names.size() - 1)) ||
-          depends_on_any(spec_.friction.back(), time))
-        fail("model_invalid", field + ".friction", "may depend only on parameters");
-    }
-    if (spec_.K.size() == 0) fail("model_invalid", "constraints", "needs at least one constraint");
-    const std::string sliding = root.value("sliding_friction", std::string("coulomb"));
-    if (sliding == "coulomb") spec_.sliding = SlidingFriction::coulomb;
-    else if (sliding == "none") spec_.sliding = SlidingFriction::none;
-    else fail("model_invalid", "sliding_friction", "must be \"coulomb\" or \"none\", got \"" + sliding + "\"");
-    if (root.contains("configuration_box")) {
-      for (const auto& [key, value] : root["configuration_box"].items()) {
-        if (std::find(spec_.coordinates.begin(), spec_.coordinates.end(), key) == spec_.coordinates.end())
-          fail("unknown_name", "configuration_box." + key, "not a coordinate");
-        if (!value.is_array() || value.size() != 2) fail("model_invalid", "configuration_box." + key, "must be [low, high]");
-        spec_.configuration_box[key] = {text(value[0], "configuration_box." + key), text(value[1], "configuration_box." + key)};
-      }
+void Reader::read(const json& root, const std::map<std::string, std::string>& overrides) {
+  if (!root.is_object()) fail("model_invalid", "(top level)", "a model file is a JSON object");
+  static const std::set<std::string> known = {"name", "description", "comment", "coordinates", "parameters",
+                                              "inputs", "mass_matrix", "potential", "forces", "constraints",
+                                              "sliding_friction", "configuration_box", "drawing"};
+  for (const auto& [key, value] : root.items())
+    if (!known.count(key)) fail("model_invalid", key, "unknown field");
+  spec_.source = source_;
+  spec_.name = root.value("name", "");
+  spec_.description = root.value("description", "");
+  spec_.coordinates = name_list(root, "coordinates", true);
+  if (spec_.coordinates.empty()) fail("model_invalid", "coordinates", "needs at least one coordinate");
+  spec_.inputs = name_list(root, "inputs", false);
+  if (root.contains("parameters")) {
+    if (!root["parameters"].is_object()) fail("model_invalid", "parameters", "must be an object name → value");
+    for (const auto& [key, value] : root["parameters"].items()) {
+      spec_.parameter_names.push_back(key);
+      spec_.parameter_values.push_back(text(value, "parameters." + key));
     }
   }
+  for (const auto& [key, value] : overrides) {
+    auto it = std::find(spec_.parameter_names.begin(), spec_.parameter_names.end(), key);
+    if (it == spec_.parameter_names.end()) fail("unknown_name", "--param " + key, "the model has no such parameter");
+    spec_.parameter_values[static_cast<std::size_t>(it - spec_.parameter_names.begin())] = value;
+  }
+  for (std::size_t i = 0; i < spec_.parameter_values.size(); ++i) {
+    try {
+      (void)parse_scalar<rational>(spec_.parameter_values[i]);
+    } catch (const Error& e) {
+      fail("not_a_number", "parameters." + spec_.parameter_names[i], e.what());
+    }
+  }
+  names_ = spec_.names();
+  std::set<std::string> seen;
+  for (const auto& n : names_) {
+    if (n == "t" && &n != &names_.back()) fail("model_invalid", "names", "'t' is reserved for time");
+    if (n == "pi") fail("model_invalid", "names", "'pi' is reserved");
+    if (!seen.insert(n).second) fail("model_invalid", "names", "the name '" + n + "' is used twice");
+  }
+  const auto n = static_cast<std::size_t>(spec_.n());
+  // Mass matrix.
+  if (!root.contains("mass_matrix")) fail("model_invalid", "mass_matrix", "is required");
+  const json& M = root["mass_matrix"];
+  if (!M.is_array() || M.size() != n) fail("dimension_mismatch", "mass_matrix", "must have " + std::to_string(n) + " rows");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!M[i].is_array() || M[i].size() != n)
+      fail("dimension_mismatch", "mass_matrix[" + std::to_string(i) + "]", "must have " + std::to_string(n) + " entries");
+    spec_.mass.emplace_back();
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::string field = "mass_matrix[" + std::to_string(i) + "][" + std::to_string(j) + "]";
+      spec_.mass.back().push_back(configuration(M[i][j], field));
+    }
+  }
+  spec_.potential = configuration(root.value("potential", json("0")), "potential");
+  if (root.contains("forces")) {
+    const json& F = root["forces"];
+    if (!F.is_array() || F.size() != n) fail("dimension_mismatch", "forces", "must have " + std::to_string(n) + " entries");
+    for (std::size_t i = 0; i < n; ++i) spec_.forces.push_back(expression(F[i], "forces[" + std::to_string(i) + "]"));
+  } else {
+    for (std::size_t i = 0; i < n; ++i) spec_.forces.push_back(expression(json("0"), "forces"));
+  }
+  if (!root.contains("constraints") || !root["constraints"].is_array())
+    fail("model_invalid", "constraints", "is required, an array");
+  constraints(root["constraints"]);
+  if (spec_.K.size() == 0) fail("model_invalid", "constraints", "needs at least one constraint");
+  const std::string sliding = root.value("sliding_friction", std::string("coulomb"));
+  if (sliding == "coulomb") spec_.sliding = SlidingFriction::coulomb;
+  else if (sliding == "none") spec_.sliding = SlidingFriction::none;
+  else fail("model_invalid", "sliding_friction", "must be \"coulomb\" or \"none\", got \"" + sliding + "\"");
+  if (root.contains("configuration_box")) {
+    for (const auto& [key, value] : root["configuration_box"].items()) {
+      if (std::find(spec_.coordinates.begin(), spec_.coordinates.end(), key) == spec_.coordinates.end())
+        fail("unknown_name", "configuration_box." + key, "not a coordinate");
+      if (!value.is_array() || value.size() != 2) fail("model_invalid", "configuration_box." + key, "must be [low, high]");
+      spec_.configuration_box[key] = {text(value[0], "configuration_box." + key), text(value[1], "configuration_box." + key)};
+    }
+  }
+  if (root.contains("drawing")) drawing(root["drawing"]);
+}
 
- private:
-  ModelSpec& spec_;
-  std::string source_;
-  std::vector<std::string> names_;
-};
-
-}  // namespace
+}  // namespace model_file_detail
 
 bool ModelSpec::polyhedral() const {
   const auto q = coordinate_flags();
@@ -225,6 +162,9 @@ bool ModelSpec::polyhedral() const {
   if (!potential.affine_in(q)) return false;
   for (const auto& f : forces)
     if (depends_on_any(f, state) || !f.affine_in(inputs_only)) return false;
+  for (const auto& c : point_contacts)  // its gap ν·p + offset is affine and its rows τᵀ ∂p/∂q constant
+    for (const auto& e : c.point)
+      if (!e.affine_in(q)) return false;
   for (std::size_t k = 0; k < K.size(); ++k) {
     if (K.is_normal(k) && !gap[k].affine_in(q)) return false;
     for (const auto& e : row[k])
@@ -242,7 +182,7 @@ ModelSpec parse_model(const std::string& json_text, const std::string& source,
     throw Error("parse_error", source + ": malformed JSON: " + e.what());
   }
   ModelSpec spec;
-  Reader(spec, source).read(root, overrides);
+  model_file_detail::Reader(spec, source).read(root, overrides);
   return spec;
 }
 

@@ -1,9 +1,11 @@
 // The SVG drawing of a `simulate` answer (rbhd/io/plot.hpp), written element by element with no
-// library. Top to bottom: a title line; for models with two coordinates the configuration plane
-// (equal scales, y up); the gaps a_k against t; the contact forces λ_k against t.
+// library. Top to bottom: a title line; for models with a drawing the bodies at sampled instants
+// (src/svg_bodies.cpp); for models with two coordinates the configuration plane (equal scales, y up);
+// the gaps a_k against t; the contact forces λ_k against t.
 #include "rbhd/io/plot.hpp"
 
-#include "rbhd/core/error.hpp"
+#include "svg_parts.hpp"
+
 #include "rbhd/io/expression_model.hpp"
 
 #include <algorithm>
@@ -18,150 +20,9 @@ namespace rbhd {
 
 namespace {
 
-using json = nlohmann::json;
-using XY = std::pair<double, double>;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN(), kInf = std::numeric_limits<double>::infinity();
-constexpr double kWidth = 800, kLeft = 70, kPlotW = 560;  // the legend sits right of the plot area
-constexpr double kPlaneH = 400, kTimeH = 190, kTitleH = 40;
-constexpr double kPanelExtra = 20 + 60;  // a panel: its title, the plot area, the axis labels and a gap
+using namespace svg;
+constexpr double kPlaneH = 400, kTimeH = 190;
 constexpr double kCell = 5;  // grid cells of 5 × 5 pixels: 112 × 80 over the configuration plane
-
-const char* colour(std::size_t i) {
-  static const char* const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
-                                        "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
-  return palette[i % 10];
-}
-
-/// A JSON number, or a number written as a string (all digits in mp50/mp100, "p/q"); null → NaN.
-double num(const json& x) {
-  if (x.is_number()) return x.get<double>();
-  if (!x.is_string()) return kNaN;
-  const std::string s = x.get<std::string>();
-  const auto slash = s.find('/');
-  return slash == std::string::npos ? std::stod(s) : std::stod(s.substr(0, slash)) / std::stod(s.substr(slash + 1));
-}
-
-/// Text made safe for XML character data and attribute values.
-std::string esc(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      case '\'': r += "&apos;"; break;
-      default: r += c;
-    }
-  }
-  return r;
-}
-
-/// A pixel coordinate: one decimal is plenty.
-std::string px(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return b;
-}
-
-/// A plot area in pixels (left, top, width, height) showing the data box [x0, x1] × [y0, y1], y up.
-struct Frame {
-  double left, top, width, height, x0, x1, y0, y1;
-  double X(double x) const { return left + (x - x0) / (x1 - x0) * width; }
-  double Y(double y) const { return top + (y1 - y) / (y1 - y0) * height; }
-};
-
-/// About six "nice" ticks (1, 2 or 5 × 10^k apart) in [lo, hi], with their labels.
-std::vector<std::pair<double, std::string>> ticks(double lo, double hi) {
-  const double raw = (hi - lo) / 6, mag = std::pow(10.0, std::floor(std::log10(raw))), r = raw / mag;
-  const double step = (r < 1.5 ? 1 : r < 3.5 ? 2 : r < 7.5 ? 5 : 10) * mag;
-  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  std::vector<std::pair<double, std::string>> t;
-  for (auto i = static_cast<long long>(std::ceil(lo / step - 1e-9)); i * step <= hi + step * 1e-9; ++i) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*f", decimals, i == 0 ? 0.0 : static_cast<double>(i) * step);
-    t.emplace_back(static_cast<double>(i) * step, b);
-  }
-  return t;
-}
-
-/// Grid lines and labels at the ticks, the frame and the axis names.
-void axes(std::ostream& o, const Frame& f, const std::string& xname, const std::string& yname) {
-  const double bottom = f.top + f.height, right = f.left + f.width;
-  o << "<g font-size=\"10\" fill=\"#333\" stroke-width=\"1\">\n";
-  for (const auto& [v, s] : ticks(f.x0, f.x1))
-    o << "<line x1=\"" << px(f.X(v)) << "\" y1=\"" << px(f.top) << "\" x2=\"" << px(f.X(v)) << "\" y2=\"" << px(bottom + 4)
-      << "\" stroke=\"#e3e3e3\"/><text x=\"" << px(f.X(v)) << "\" y=\"" << px(bottom + 15) << "\" text-anchor=\"middle\">" << s << "</text>\n";
-  for (const auto& [v, s] : ticks(f.y0, f.y1))
-    o << "<line x1=\"" << px(f.left - 4) << "\" y1=\"" << px(f.Y(v)) << "\" x2=\"" << px(right) << "\" y2=\"" << px(f.Y(v))
-      << "\" stroke=\"#e3e3e3\"/><text x=\"" << px(f.left - 7) << "\" y=\"" << px(f.Y(v) + 3.5) << "\" text-anchor=\"end\">" << s << "</text>\n";
-  o << "<rect x=\"" << px(f.left) << "\" y=\"" << px(f.top) << "\" width=\"" << px(f.width) << "\" height=\"" << px(f.height)
-    << "\" fill=\"none\" stroke=\"#333\"/>\n<text x=\"" << px(f.left + f.width / 2) << "\" y=\"" << px(bottom + 32)
-    << "\" text-anchor=\"middle\" font-size=\"12\">" << esc(xname) << "</text>\n<text transform=\"translate(" << px(f.left - 48) << ","
-    << px(f.top + f.height / 2) << ") rotate(-90)\" text-anchor=\"middle\" font-size=\"12\">" << esc(yname) << "</text>\n</g>\n";
-}
-
-/// One legend row: its symbol ('l' line, 'd' dashed line, 'b' box, 'o' circle, '.' dot) and colour.
-struct Entry {
-  std::string label, colour;
-  char symbol = 'l';
-};
-
-void legend(std::ostream& o, double x, double y, const std::string& title, const std::vector<Entry>& entries) {
-  o << "<g font-size=\"11\" fill=\"#333\"><text x=\"" << px(x) << "\" y=\"" << px(y + 10) << "\" font-weight=\"bold\">" << esc(title) << "</text>\n";
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    const Entry& e = entries[i];
-    const double cy = y + 26 + 17 * static_cast<double>(i);
-    if (e.symbol == 'l' || e.symbol == 'd')
-      o << "<line x1=\"" << px(x) << "\" y1=\"" << px(cy) << "\" x2=\"" << px(x + 22) << "\" y2=\"" << px(cy) << "\" stroke=\"" << e.colour
-        << "\" stroke-width=\"" << (e.symbol == 'l' ? 2.5 : 1) << (e.symbol == 'd' ? "\" stroke-dasharray=\"4,3" : "") << "\"/>";
-    else if (e.symbol == 'b')
-      o << "<rect x=\"" << px(x + 3) << "\" y=\"" << px(cy - 6) << "\" width=\"16\" height=\"12\" fill=\"" << e.colour << "\" stroke=\"#999\"/>";
-    else
-      o << "<circle cx=\"" << px(x + 11) << "\" cy=\"" << px(cy) << "\" r=\"3.5\" fill=\"" << (e.symbol == 'o' ? "white" : e.colour)
-        << "\" stroke=\"" << e.colour << "\" stroke-width=\"1.5\"/>";
-    o << "<text x=\"" << px(x + 30) << "\" y=\"" << px(cy + 4) << "\">" << esc(e.label) << "</text>\n";
-  }
-  o << "</g>\n";
-}
-
-/// A path through the finite points; a non-finite point breaks the line (an isolated point is a dot).
-void polyline(std::ostream& o, const Frame& f, const std::vector<XY>& pts, const std::string& colour, double width) {
-  std::string d;
-  int run = 0;
-  for (const auto& [x, y] : pts) {
-    const bool ok = std::isfinite(x) && std::isfinite(y);
-    if (!ok && run == 1) d += " l0 0";
-    if (ok) d += (run ? " L" : " M") + px(f.X(x)) + " " + px(f.Y(y));
-    run = ok ? run + 1 : 0;
-  }
-  if (run == 1) d += " l0 0";
-  if (!d.empty())
-    o << "<path d=\"" << d.substr(1) << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << width
-      << "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
-}
-
-/// One dense output point, in double; λ is NaN for a constraint not in the mode.
-struct Point {
-  double t;
-  std::size_t j;
-  Mode mode;
-  std::vector<double> q, gaps, lambda;
-};
-
-std::vector<Point> points(const json& simulation, const ConstraintSet& K) {
-  RBHD_THROW_UNLESS(simulation.contains("trajectory") && simulation["trajectory"].is_array(), "usage",
-                    "write_svg needs a simulate answer with \"trajectory\" (request it with \"trajectory\": true)");
-  std::vector<Point> r;
-  for (const auto& p : simulation["trajectory"]) {
-    Point x{num(p.at("t")), p.at("j").get<std::size_t>(), K.mode(p.at("mode").get<std::vector<std::string>>()), {}, {}, {}};
-    for (const auto& v : p.at("q")) x.q.push_back(num(v));
-    for (const auto& v : p.at("gaps")) x.gaps.push_back(num(v));
-    for (std::size_t k = 0; k < K.size(); ++k) x.lambda.push_back(p.at("lambda").contains(K[k].name) ? num(p["lambda"][K[k].name]) : kNaN);
-    r.push_back(std::move(x));
-  }
-  return r;
-}
 
 /// The configuration plane of a two-coordinate model: {q : some a_k(q) < 0} shaded, each a_k = 0
 /// drawn (marching squares) and labelled on its infeasible side, the path coloured by mode, the
@@ -179,7 +40,7 @@ void plane(std::ostream& o, double top, const std::vector<Point>& pts, const jso
   }
   const double scale = std::min(kPlotW / w[0], kPlaneH / w[1]);
   w[0] = kPlotW / scale, w[1] = kPlaneH / scale;
-  o << "<text x=\"" << px(kLeft) << "\" y=\"" << px(top + 12) << "\" font-size=\"13\" font-weight=\"bold\" fill=\"#333\">configuration plane</text>\n";
+  title(o, top, "configuration plane");
   top += 20;
   const Frame f{kLeft, top, kPlotW, kPlaneH, c[0] - w[0] / 2, c[0] + w[0] / 2, c[1] - w[1] / 2, c[1] + w[1] / 2};
   axes(o, f, spec.coordinates[0], spec.coordinates[1]);
@@ -258,15 +119,12 @@ void plane(std::ostream& o, double top, const std::vector<Point>& pts, const jso
       << esc(K[k].name) << "</tspan></text>\n";
   }
   // The path: one polyline per arc (run of equal j), continued to the next arc's first point.
-  std::vector<Mode> modes;
+  const std::vector<Mode> modes = modes_in_order(pts);
   for (std::size_t b = 0, e = 0; b < pts.size(); b = e) {
     while (e < pts.size() && pts[e].j == pts[b].j) ++e;
     std::vector<XY> arc;
     for (std::size_t i = b; i < std::min(e + 1, pts.size()); ++i) arc.emplace_back(pts[i].q[0], pts[i].q[1]);
-    const auto m = std::find(modes.begin(), modes.end(), pts[b].mode);
-    const auto index = static_cast<std::size_t>(m - modes.begin());
-    if (m == modes.end()) modes.push_back(pts[b].mode);
-    polyline(o, f, arc, colour(index), 2);
+    polyline(o, f, arc, mode_colour(modes, pts[b].mode), 2);
   }
   if (!pts.empty())
     o << "<circle cx=\"" << px(f.X(pts[0].q[0])) << "\" cy=\"" << px(f.Y(pts[0].q[1])) << "\" r=\"3.5\" fill=\"#000\"/>\n";
@@ -297,7 +155,7 @@ void time_panel(std::ostream& o, double top, const std::string& title, const std
   if (hi - lo < 1e-12) lo -= 1, hi += 1;
   const double pad = 0.05 * (hi - lo);
   const Frame f{kLeft, top + 20, kPlotW, kTimeH, t0, t1, lo - pad, hi + pad};
-  o << "<text x=\"" << px(kLeft) << "\" y=\"" << px(top + 12) << "\" font-size=\"13\" font-weight=\"bold\" fill=\"#333\">" << esc(title) << "</text>\n";
+  svg::title(o, top, title);
   axes(o, f, "t", yname);
   double last = -kInf;  // one line per pixel column: a chain at one instant is one line
   for (double t : event_times) {
@@ -323,8 +181,8 @@ void write_svg(std::ostream& out, const nlohmann::json& simulation, const ModelS
   const ConstraintSet& K = spec.K;
   const std::vector<Point> pts = points(simulation, K);
   const json events = simulation.value("events", json::array());
-  const bool planar = spec.n() == 2;
-  const double height = kTitleH + (planar ? kPlaneH + kPanelExtra : 0) + 2 * (kTimeH + kPanelExtra);
+  const bool planar = spec.n() == 2, drawn = !spec.drawing.empty();
+  const double height = kTitleH + (drawn ? kBodiesH + kPanelExtra : 0) + (planar ? kPlaneH + kPanelExtra : 0) + 2 * (kTimeH + kPanelExtra);
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << height << "\" viewBox=\"0 0 " << kWidth << " "
       << height << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   std::string status = simulation.value("status", std::string("?"));
@@ -336,6 +194,7 @@ void write_svg(std::ostream& out, const nlohmann::json& simulation, const ModelS
   out << "<text x=\"" << px(kLeft) << "\" y=\"22\" font-size=\"15\" font-weight=\"bold\" fill=\"#222\">" << esc(spec.name) << ": " << esc(status)
       << ", " << events.size() << (events.size() == 1 ? " event" : " events") << "</text>\n";
   double top = kTitleH;
+  if (drawn) bodies(out, top, pts, spec), top += kBodiesH + kPanelExtra;
   if (planar) plane(out, top, pts, events, spec), top += kPlaneH + kPanelExtra;
 
   std::vector<double> event_times;

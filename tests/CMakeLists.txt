@@ -29,7 +29,8 @@ target_compile_options(rbhd_properties PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_properties DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=1000 seed=20261213")
 
-add_executable(rbhd_io_tests test_io.cpp fuzz_io.cpp test_simulate_models.cpp test_trend.cpp test_guard_search.cpp)
+add_executable(rbhd_io_tests test_io.cpp fuzz_io.cpp test_simulate_models.cpp test_trend.cpp test_guard_search.cpp
+  test_points.cpp test_drawing.cpp)
 target_link_libraries(rbhd_io_tests PRIVATE rbhd_testing rbhd_io rapidcheck rapidcheck_gtest)
 target_compile_definitions(rbhd_io_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
 target_compile_options(rbhd_io_tests PRIVATE ${RBHD_WARNINGS})

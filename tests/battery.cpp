@@ -144,7 +144,7 @@ Scene rod(Draw& d, int k, const Budget& b) {
     const std::string thetad = kind == 1 || kind == 2 ? d.decimal(-2, 0) : "0";
     const mp100 w = exact(thetad);
     const std::string xd = kind == 2 ? d.decimal(-2, 2) : derived(mp100(-l * sin(th) * w), s.scalar);
-    s.mode = kind == 2 ? std::vector<std::string>{"A"} : std::vector<std::string>{"A", "At"};
+    s.mode = kind == 2 ? std::vector<std::string>{"A"} : std::vector<std::string>{"A", "A_t"};
     s.q = {"0", derived(mp100(l * sin(th)), s.scalar), theta};
     s.qd = {xd, derived(mp100(l * cos(th) * w), s.scalar), thetad};
   } else {

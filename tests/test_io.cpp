@@ -269,7 +269,7 @@ TEST(ExpressionModel, ModesOfNonlinearGapsByWitnessSearch) {
   };
   EXPECT_EQ(labels_of("bar.json"), (std::vector<std::string>{"0", "left", "right", "left,right"}));
   EXPECT_EQ(labels_of("pendulum_wall.json"), (std::vector<std::string>{"0", "wall"}));
-  EXPECT_EQ(labels_of("two_link_arm.json"), (std::vector<std::string>{"0", "wall", "wall,along"}));
+  EXPECT_EQ(labels_of("two_link_arm.json"), (std::vector<std::string>{"0", "wall", "wall,wall_t"}));
   // The witness of the bar resting on both ends touches both: y = l sin θ = −l sin θ, so θ = 0, y = 0.
   Oracle bar(load_model(model_path("bar.json")));
   const json m = bar.answer_line(R"({"op":"modes","scalar":"mp50"})");

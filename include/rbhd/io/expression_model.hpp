@@ -1,9 +1,11 @@
 // rbhd — a model from a model file: a LagrangianModel (rbhd/model/lagrangian.hpp) whose functions are
-// the file's expressions, evaluated in any scalar or dual; AD derives A, Ȧ qd, C qd and N.
+// the file's expressions, evaluated in any scalar or dual; AD derives A, Ȧ qd, C qd and N, and the
+// tangential rows of a contact given by a point (docs/model-format.md §9.1).
 #pragma once
 
 #include "rbhd/io/model_file.hpp"
 #include "rbhd/model/lagrangian.hpp"
+#include "rbhd/model/surface.hpp"
 
 namespace rbhd {
 
@@ -12,6 +14,13 @@ template <class S> class FileFunctions {
  public:
   FileFunctions(ModelSpec spec) : spec_(std::move(spec)) {  // NOLINT: converts, so ExpressionModel(spec) reads naturally
     for (const auto& v : spec_.parameter_values) params_.push_back(parse_scalar<S>(v));
+    for (std::size_t c = 0; c < spec_.point_contacts.size(); ++c) {
+      const PointContact& p = spec_.point_contacts[c];
+      const auto at = args<S>(zeros<S>(spec_.n()));
+      std::vector<S> normal;
+      for (const auto& e : p.normal) normal.push_back(e.template evaluate<S>(at));
+      frames_.push_back(surface_frame<S>(normal, p.offset.template evaluate<S>(at), p.axis, spec_.source + ": " + p.field + ".surface.normal"));
+    }
   }
   const ModelSpec& spec() const { return spec_; }
   Eigen::Index n() const { return spec_.n(); }
@@ -24,8 +33,21 @@ template <class S> class FileFunctions {
     return spec_.mass[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].template evaluate<T>(args(q));
   }
   template <class T> T potential(const std::vector<T>& q) const { return spec_.potential.template evaluate<T>(args(q)); }
-  template <class T> T gap(std::size_t k, const std::vector<T>& q) const { return spec_.gap[k].template evaluate<T>(args(q)); }
+  /// a_k(q); from a point p: ν·p(q) + offset (the signed distance to the surface).
+  template <class T> T gap(std::size_t k, const std::vector<T>& q) const {
+    if (const auto& from = spec_.from_point[k]) {
+      const SurfaceFrame<S>& f = frames_[from->contact];
+      return T(along(f.normal, spec_.point_contacts[from->contact], q) + lift<T>(f.offset));
+    }
+    return spec_.gap[k].template evaluate<T>(args(q));
+  }
+  /// A_ij(q); from a point p: τ_rᵀ ∂p/∂q_j, one directional derivative of τ_r·p along e_j (AD).
   template <class T> T row(std::size_t i, Eigen::Index j, const std::vector<T>& q) const {
+    if (const auto& from = spec_.from_point[i]) {
+      std::vector<Dual<T>> y;
+      for (std::size_t m = 0; m < q.size(); ++m) y.push_back(Dual<T>{q[m], lift<T>(S(static_cast<Eigen::Index>(m) == j ? 1 : 0))});
+      return along(frames_[from->contact].tangents[from->tangent - 1], spec_.point_contacts[from->contact], y).d;
+    }
     return spec_.row[i][static_cast<std::size_t>(j)].template evaluate<T>(args(q));
   }
   template <class T>
@@ -50,8 +72,17 @@ template <class S> class FileFunctions {
     return v;
   }
 
+  /// v·p(q) for a constant vector v (entries that are exactly 0 are skipped).
+  template <class T> T along(const std::vector<S>& v, const PointContact& p, const std::vector<T>& q) const {
+    const auto a = args(q);
+    T s = lift<T>(S(0));
+    for (std::size_t d = 0; d < v.size(); ++d)
+      if (v[d] != S(0)) s = T(s + lift<T>(v[d]) * p.point[d].template evaluate<T>(a));
+    return s;
+  }
   ModelSpec spec_;
   std::vector<S> params_;
+  std::vector<SurfaceFrame<S>> frames_;  ///< per point contact: ν, τ_r, offset/|n| in S
 };
 
 template <class S> using ExpressionModel = LagrangianModel<S, FileFunctions<S>>;
