@@ -113,7 +113,7 @@ void bodies(std::ostream& o, double top, const std::vector<Point>& pts, const Mo
     for (const auto& s : all) extend(at(s));
     if (!(lo[0] <= hi[0])) lo[0] = lo[1] = -1, hi[0] = hi[1] = 1;
   }
-  title(o, top, "bodies (the model's drawing) at " + std::to_string(instants.size()) + " instants, coloured by mode");
+  title(o, top, "bodies drawn at " + std::to_string(instants.size()) + " instants, coloured by mode");
   top += 20;
   const Frame f = equal_scales(kLeft, top, kPlotW, kBodiesH, lo, hi, 0.1);
   axes(o, f, "", "");

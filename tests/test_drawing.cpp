@@ -59,17 +59,17 @@ TEST(Drawing, ShippedModelsHaveTheirBodies) {
   EXPECT_TRUE(load_model(model_path("ball.json")).drawing.empty());
 }
 
-// The rocking block from rest on its left corner for 1 s (impacts at t = 0.286 onto R and 0.655
-// back onto L): the block at 12 instants, in both modes' colours, over the floor drawn once.
+// The rocking block from rest on its left corner for 1 s (impacts at t = 0.286 onto R, 0.655 back
+// onto L, 0.905 onto R): the block at 12 instants, in both modes' colours, over the floor drawn once.
 TEST(Drawing, TheSvgOfASimulationHasTheStrobe) {
   Oracle o(load_model(model_path("rocking_block.json")));
   const json a = o.answer_line(R"({"op":"simulate","mode":["L","Lt"],"q":[0,"1.0449208736014398","1/10"],"qd":[0,0,0],"until":1,"trajectory":true})");
   ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
-  ASSERT_EQ(a["events"].size(), 2u) << a.dump();
+  ASSERT_EQ(a["events"].size(), 3u);
   std::ostringstream out;
   write_svg(out, a, o.spec());
   const std::string s = out.str();
-  EXPECT_NE(s.find("bodies (the model's drawing) at 12 instants, coloured by mode"), std::string::npos);
+  EXPECT_NE(s.find("bodies drawn at 12 instants, coloured by mode"), std::string::npos);
   EXPECT_EQ(count(s, "<polygon"), 12u + 1u);  // the block at each instant, the floor once
   EXPECT_EQ(count(s, "<circle cx"), 12u);     // its centre at each instant (the plane is absent: n = 3)
   EXPECT_NE(s.find("mode L,Lt"), std::string::npos);

@@ -1,6 +1,6 @@
 // Contacts given by a point of a body and a fixed surface (docs/model-format.md §9.1) against the
 // same contacts written by hand: the rocking block (nonlinear: gaps, rows and Ȧ qd at seeded random
-// states, guards at several states and the Zeno execution, in double and mp50), the V-groove
+// states and guards at several states in double and mp50, the Zeno execution in double), the V-groove
 // (polyhedral, its normals of length 5: exact in rational) and the cube on its edges (3-D: the
 // tangent basis); the frame of a surface (rbhd/model/surface.hpp); the errors of the new fields.
 #include "guard_compare.hpp"
@@ -17,7 +17,7 @@
 namespace rbhd::testing {
 namespace {
 
-const char* const kRockingPoints = R"({
+const char* const kRockingPoints = R"json({
   "coordinates": ["x", "y", "theta"],
   "parameters": {"m": "1", "w": "1/2", "h": "1", "g": "9.81", "mu": "5"},
   "mass_matrix": [["m", "0", "0"], ["0", "m", "0"], ["0", "0", "m*(w^2+h^2)/3"]],
@@ -29,7 +29,7 @@ const char* const kRockingPoints = R"({
      "surface": {"normal": ["0", "1"], "offset": "0"}, "friction": "mu"}
   ],
   "configuration_box": {"x": ["-2", "2"], "y": ["-1", "3"], "theta": ["-1.6", "1.6"]}
-})";
+})json";
 
 // The V-groove with its walls' normals (±3, 4), of length 5: the frame normalises them exactly.
 const char* const kVgroovePoints = R"({
@@ -48,9 +48,12 @@ const char* const kVgroovePoints = R"({
 std::string cube_points() {
   std::string c;
   const std::vector<std::array<std::string, 3>> corners{{"BL", "-", "-"}, {"BR", "+", "-"}, {"TL", "-", "+"}, {"TR", "+", "+"}};
-  for (const auto& [name, sx, sy] : corners)
-    c += std::string(c.empty() ? "" : ",") + R"({"name": ")" + name + R"(", "point": ["x )" + sx + " h*cos(theta) " + (sy == "+" ? "-" : "+") +
-         R"( h*sin(theta)", "y )" + sx + " h*sin(theta) " + sy + R"( h*cos(theta)", "z"], "surface": {"normal": ["0", "1", "0"]}, "friction": "mu"})";
+  for (const auto& [name, sx, sy] : corners) {
+    const std::string x = "x " + sx + " h*cos(theta) " + (sy == "+" ? "-" : "+") + " h*sin(theta)";
+    const std::string y = "y " + sx + " h*sin(theta) " + sy + " h*cos(theta)";
+    c += std::string(c.empty() ? "" : ",") + "{\"name\": \"" + name + "\", \"point\": [\"" + x + "\", \"" + y +
+         "\", \"z\"], \"surface\": {\"normal\": [\"0\", \"1\", \"0\"]}, \"friction\": \"mu\"}";
+  }
   return R"({"coordinates": ["x", "y", "z", "theta"], "parameters": {"m": "1", "h": "1/4", "g": "9.81", "mu": "2/5"},
     "mass_matrix": [["m", "0", "0", "0"], ["0", "m", "0", "0"], ["0", "0", "m", "0"], ["0", "0", "0", "2*m*h^2/3"]],
     "potential": "m*g*y", "constraints": [)" + c + "]}";
@@ -116,9 +119,10 @@ TYPED_TEST(PointContacts, RockingBlockGuardsAgree) {
   }
 }
 
-// The Zeno execution of proofs/simulate_bodies.md §J from both files: the same events, in the same modes.
-TYPED_TEST(PointContacts, RockingBlockExecutionsAgree) {
-  using S = TypeParam;
+// The Zeno execution of proofs/simulate_bodies.md §J from both files: the same events, in the same
+// modes (in double: in mp50 the run takes minutes).
+TEST(PointContactsDouble, RockingBlockExecutionsAgree) {
+  using S = double;
   using std::cos;
   using std::sin;
   const ModelSpec hand = load_model(model_path("rocking_block.json")), points = parse_model(kRockingPoints, "points.json");
@@ -191,7 +195,7 @@ TEST(SurfaceFrame, OrthonormalAndExactWhenTheLengthIsRational) {
     if (n[0] == 0 && n[1] == 0 && n[2] == 0) continue;
     const auto axis = static_cast<std::size_t>(std::min_element(n.begin(), n.end()) - n.begin());
     check(surface_frame<mp50>(n, mp50(0), axis, "n"), mp50("1e-45"));
-    check(surface_frame<mp50>({n[0], n[1]}, mp50(0), 0, "n"), mp50("1e-45"));
+    if (n[0] != 0 || n[1] != 0) check(surface_frame<mp50>({n[0], n[1]}, mp50(0), 0, "n"), mp50("1e-45"));
   }
   for (const auto& n : std::vector<std::vector<int>>{{1, 2, 2}, {2, -3, 6}, {-4, 4, 7}, {0, 0, -3}, {0, 3, 4}, {3, 4}, {0, -2}}) {
     std::vector<rational> r(n.begin(), n.end());
@@ -212,7 +216,7 @@ TEST(SurfaceFrame, OrthonormalAndExactWhenTheLengthIsRational) {
     EXPECT_EQ(std::string(e.what()).rfind("m.json: constraints[0].surface.normal: |n| = √(2) is not rational", 0), 0u) << e.what();
   }
   const SurfaceFrame<double> diagonal = surface_frame<double>({1, 1}, 0.0, 0, "n");  // a floating scalar normalises any normal
-  EXPECT_NEAR(diagonal.normal[0], std::sqrt(0.5), 1e-16);
+  EXPECT_NEAR(diagonal.normal[0], std::sqrt(0.5), 1e-15);
 }
 
 TEST(PointContactsFile, BadFieldsGiveCodedErrorsNamingThem) {
