@@ -33,7 +33,7 @@ template <class S> class FileFunctions {
     return spec_.mass[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].template evaluate<T>(args(q));
   }
   template <class T> T potential(const std::vector<T>& q) const { return spec_.potential.template evaluate<T>(args(q)); }
-  /// a_k(q); from a point p: ν·p(q) + offset (the signed distance to the surface).
+  /// a_k(q); from a point p: ν·p(q) + offset/|n| (the signed distance to the surface, surface.hpp).
   template <class T> T gap(std::size_t k, const std::vector<T>& q) const {
     if (const auto& from = spec_.from_point[k]) {
       const SurfaceFrame<S>& f = frames_[from->contact];
@@ -80,6 +80,7 @@ template <class S> class FileFunctions {
       if (v[d] != S(0)) s = T(s + lift<T>(v[d]) * p.point[d].template evaluate<T>(a));
     return s;
   }
+
   ModelSpec spec_;
   std::vector<S> params_;
   std::vector<SurfaceFrame<S>> frames_;  ///< per point contact: ν, τ_r, offset/|n| in S
