@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <unistd.h>
 #include <iostream>
@@ -120,7 +121,7 @@ int main(int argc, char** argv) {
     sim->add_flag("--progress", progress, "print the time reached and the events so far to stderr (default when stderr is a terminal)");
     sim->add_option("--max-step", max_step, "largest integration step");
     sim->add_option("--max-events", max_events, "stop with step_failure after this many events (default 100000)");
-    sim->add_option("--output-step", output_step, "spacing of the dense output points (--csv, --svg)");
+    sim->add_option("--output-step", output_step, "spacing of the dense output points (--csv, --svg; with --svg alone the run's span / 240)");
     sim->add_option("--csv", csv, "write the trajectory (t, j, mode, q, qd, λ, gaps) to this file");
     sim->add_option("--svg", svg, "draw the execution to this SVG file");
   }
@@ -211,7 +212,13 @@ int main(int argc, char** argv) {
     req["until"] = until;
     if (!tol.empty()) req["tol"] = tol;
     if (!max_step.empty()) req["max_step"] = max_step;
-    if (!output_step.empty()) req["output_step"] = output_step;
+    if (!output_step.empty()) {
+      req["output_step"] = output_step;
+    } else if (!svg.empty() && csv.empty()) {  // a picture: evenly spaced instants for the strobe, 240 over the run
+      char* end = nullptr;
+      const double span = std::strtod(until.c_str(), &end) - (t.empty() ? 0.0 : std::strtod(t.c_str(), nullptr));
+      if (end && *end == '\0' && span > 0) req["output_step"] = span / 240;
+    }
     if (!zeno.empty()) req["zeno"] = zeno;
     if (max_events > 0) req["max_events"] = max_events;
     if (!csv.empty() || !svg.empty()) req["trajectory"] = true;
