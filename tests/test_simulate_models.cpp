@@ -323,7 +323,7 @@ TYPED_TEST(SimulateBodies, PendulumOnTheWallToTheLastDigit) {
   using S = TypeParam;
   const auto r = run<S>("pendulum_wall.json", {}, {vs<S>({v<S>("-4/5")}), vs<S>({S(0)})}, constant(vs<S>({S(0)})), v<S>("0.8"));
   ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
-  ASSERT_EQ(sequence("pendulum_wall.json", r), (std::vector<std::string>{"0>wall", "wall>0"}));
+  ASSERT_EQ(sequence("pendulum_wall.json", r), (std::vector<std::string>{"{}>{wall}", "{wall}>{}"}));
   const char* t1 = "0.757337454424024967059181969862115327079213892704448309";
   expect_times("pendulum", r, {t1, t1}, 2, std::is_same_v<S, double> ? "3e-14" : "1e-45");
 }

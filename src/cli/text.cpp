@@ -76,6 +76,12 @@ std::string map_text(const json& o) {
   return s.empty() ? "—" : s;
 }
 
+/// ", margin m" where the answer has one (not null).
+std::string margin_text(const json& x) {
+  if (!x.contains("margin") || x["margin"].is_null()) return "";
+  return ", margin " + (x["margin"].is_string() ? x["margin"].get<std::string>() : x["margin"].dump());
+}
+
 }  // namespace
 
 /// The answer for people, in the chapter's notation.
@@ -98,7 +104,7 @@ void print_text(const std::string& op, const json& a, const ConstraintSet& K, bo
       o << "  " << label(K, t["from"]) << " → " << label(K, t["to"]);
       if (t.contains("case"))
         o << "  " << t["case"].get<std::string>() << ", witness q = " << vec_text(t["witness"]["q"])
-          << ", qd = " << vec_text(t["witness"]["qd"]) << ", margin " << (t["margin"].is_string() ? t["margin"].get<std::string>() : t["margin"].dump());
+          << ", qd = " << vec_text(t["witness"]["qd"]) << margin_text(t);
       o << "\n";
     }
   } else if (op == "domain") {
@@ -120,7 +126,7 @@ void print_text(const std::string& op, const json& a, const ConstraintSet& K, bo
       o << "  " << label(K, c["mode"]) << (c["slip"].empty() ? "" : " slip " + map_text(c["slip"])) << ": "
         << (iv ? "P̂: " : "λ: ") << map_text(c[iv ? "impulse" : "lambda"]) << (iv ? ", qd⁺ = " : ", q̈ = ")
         << vec_text(c[iv ? "qd_plus" : "qdd"]) << (c["force_unique"].get<bool>() ? "" : " (force not unique)")
-        << ", margin " << (c["margin"].is_string() ? c["margin"].get<std::string>() : c["margin"].dump()) << "\n";
+        << margin_text(c) << "\n";
     if (a["admissible"].empty()) o << "  none: no admissible mode (inconsistent)\n";
     o << "stays: " << (a["stays"].get<bool>() ? "yes" : "no") << ", outlet: " << (a["outlet"].get<bool>() ? "yes" : "no") << "\n";
     const int order = a["trend_order"].get<int>();
