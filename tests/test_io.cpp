@@ -6,6 +6,7 @@
 
 #include "rbhd/io/expression_model.hpp"
 #include "rbhd/io/oracle.hpp"
+#include "rbhd/compare/candidate.hpp"
 #include "rbhd/io/plot.hpp"
 
 #include <cmath>
@@ -424,29 +425,21 @@ TEST(Oracle, SimulateCsvAndSvg) {
   EXPECT_THROW(write_svg(sink, no_points, o.spec()), Error);
 }
 
-// A frictional mode is one CSV field (RFC 4180 quotes it), and only normals have gap columns.
+// A frictional mode is one CSV field (RFC 4180 quotes it), and only normals have gap columns; read back
+// by the candidate reader of `rbhd compare` (read_csv_records).
 TEST(Oracle, CsvOfAFrictionalRunHasOneModeFieldAndTheGapsOfNormals) {
   Oracle o(load_model(model_path("rocking_block.json")));
   const json a = ask(o, R"({"op":"simulate","mode":["L","Lt"],"q":[0,1.0449208736014398,0.1],"qd":[0,0,0],"until":0.1,"trajectory":true})");
   ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
-  std::ostringstream csv;
+  std::stringstream csv;
   write_csv(csv, a, o.spec());
-  std::istringstream in(csv.str());
-  std::string header, row;
-  std::getline(in, header);
-  EXPECT_EQ(header, "t,j,mode,q_x,q_y,q_theta,qd_x,qd_y,qd_theta,lambda_L,lambda_Lt,lambda_R,lambda_Rt,gap_L,gap_R");
-  ASSERT_TRUE(std::getline(in, row));
-  std::vector<std::string> fields;  // RFC 4180: a quoted field may hold commas
-  std::string field;
-  bool quoted = false;
-  for (char c : row) {
-    if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) fields.push_back(field), field.clear();
-    else field += c;
-  }
-  fields.push_back(field);
-  ASSERT_EQ(fields.size(), 15u) << row;
-  EXPECT_EQ(fields[2], "{L,Lt}");
+  const auto records = read_csv_records(csv, "run.csv");
+  ASSERT_EQ(records.size(), a["trajectory"].size() + 1);
+  const std::vector<std::string> header = {"t", "j", "mode", "q_x", "q_y", "q_theta", "qd_x", "qd_y", "qd_theta",
+                                           "lambda_L", "lambda_Lt", "lambda_R", "lambda_Rt", "gap_L", "gap_R"};
+  EXPECT_EQ(records[0], header);
+  for (std::size_t i = 1; i < records.size(); ++i) ASSERT_EQ(records[i].size(), header.size()) << "row " << i;
+  EXPECT_EQ(records[1][2], "{L,Lt}");
 }
 
 // A field the op does not read is a usage error naming it and the fields the op reads, on both the
