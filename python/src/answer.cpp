@@ -36,9 +36,21 @@ py::handle key_str(const std::string& k) {
 
 }  // namespace
 
-py::object Tape::value(bool rational) const {
+bool Tape::rational() const {
+  int depth = 0;
+  for (std::size_t k = 0; k + 1 < tokens_.size(); ++k) {
+    const Kind kind = tokens_[k].kind;
+    if (kind == Kind::begin_object || kind == Kind::begin_array) ++depth;
+    else if (kind == Kind::end) --depth;
+    else if (depth == 1 && kind == Kind::key && tokens_[k].text == "scalar")
+      return tokens_[k + 1].kind == Kind::string && tokens_[k + 1].text == "rational";
+  }
+  return false;
+}
+
+py::object Tape::value(bool rational_asked) const {
   std::size_t at = 0;
-  return value(at, rational);
+  return value(at, rational_asked || rational());
 }
 
 py::object Tape::value(std::size_t& at, bool rational) const {

@@ -32,8 +32,9 @@ class Tape final : public AnswerWriter {
   void real(double x) override { push(Kind::real).x = x; }
   void digits(std::string_view text) override { push(Kind::digits).text = text; }
 
-  /// The answer as Python values (needs the GIL). `rational`: the digits are Fractions, else str.
-  pybind11::object value(bool rational) const;
+  /// The answer as Python values (needs the GIL): the digits are Fractions when rational was asked
+  /// for or the answer says `"scalar": "rational"` (chosen by `auto`), else str.
+  pybind11::object value(bool rational_asked) const;
 
  private:
   enum class Kind : std::uint8_t { begin_object, begin_array, end, key, string, boolean, null, integer, unsigned_integer, real, digits };
@@ -47,6 +48,7 @@ class Tape final : public AnswerWriter {
   };
   Token& push(Kind k) { return tokens_.emplace_back(k); }
   pybind11::object value(std::size_t& at, bool rational) const;
+  bool rational() const;  // the answer's own top-level "scalar" field is "rational"
   std::vector<Token> tokens_;
 };
 

@@ -66,6 +66,19 @@ def test_answers_in_each_scalar_have_their_type(chapter):
     assert type(chapter.flow([], [0, 0], [0, 0], scalar="rational", **kw)["qdd"][1]) is Fraction
 
 
+def test_auto_answers_in_rational_are_fractions(chapter):
+    # The default scalar `auto` answers modes, transitions and achievable of a polyhedral model in
+    # rational (the answer says so): their numbers are Fractions, as if rational had been asked for.
+    modes = chapter.modes()
+    assert modes["scalar"] == "rational"
+    assert modes["modes"][1]["witness"]["q"] == [Fraction(-1, 2), 1]
+    assert all(type(x) is Fraction for x in modes["excluded"][0]["farkas"])
+    achievable = chapter.achievable(u=[0, -1])
+    assert achievable["scalar"] == "rational"
+    assert type(achievable["achievable"][0]["margin"]) is Fraction
+    assert type(chapter.modes(scalar="double")["modes"][1]["witness"]["q"][0]) is float
+
+
 def test_trajectory_is_numpy_columns(chapter):
     a = chapter.simulate([], [0, 0], [1, 0], u=[0, -10], until=1, trajectory=True)
     tr = a["trajectory"]
