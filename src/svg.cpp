@@ -9,6 +9,7 @@
 #include "rbhd/io/expression_model.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -24,16 +25,54 @@ using namespace svg;
 constexpr double kPlaneH = 400, kTimeH = 190;
 constexpr double kCell = 5;  // grid cells of 5 × 5 pixels: 112 × 80 over the configuration plane
 
+/// The points the view of the configuration plane must hold besides the path, so that the whole
+/// region {q : a(q) ≥ 0} is in view: for a polyhedral model the corners of the region (every feasible
+/// intersection of two walls a_k = a_l = 0; all of a bounded region), for another the model's
+/// configuration_box when it bounds both coordinates.
+std::vector<std::array<double, 2>> region_corners(const ModelSpec& spec) {
+  std::vector<std::array<double, 2>> r;
+  if (spec.polyhedral()) {
+    const PolyhedralModel<double> P = polyhedral_model<double>(spec);
+    const Mat<double>& C = P.gap_matrix();
+    const Vec<double>& d = P.gap_offsets();
+    const ConstraintSet& K = spec.K;
+    for (std::size_t k = 0; k < K.size(); ++k)
+      for (std::size_t l = k + 1; l < K.size(); ++l) {
+        if (!K.is_normal(k) || !K.is_normal(l)) continue;
+        const auto a = static_cast<Eigen::Index>(k), b = static_cast<Eigen::Index>(l);
+        const double det = C(a, 0) * C(b, 1) - C(a, 1) * C(b, 0);
+        if (std::abs(det) <= 1e-12 * (C.row(a).norm() * C.row(b).norm())) continue;  // parallel walls
+        Vec<double> q(2);
+        q << (-d[a] * C(b, 1) + d[b] * C(a, 1)) / det, (-d[b] * C(a, 0) + d[a] * C(b, 0)) / det;
+        const Vec<double> g = P.gaps(q);
+        bool feasible = true;
+        for (std::size_t m = 0; m < K.size(); ++m)
+          if (K.is_normal(m)) feasible = feasible && g[static_cast<Eigen::Index>(m)] >= -1e-9 * (1 + std::abs(d[static_cast<Eigen::Index>(m)]) + q.norm());
+        if (feasible) r.push_back({q[0], q[1]});
+      }
+  } else if (spec.configuration_box.count(spec.coordinates[0]) && spec.configuration_box.count(spec.coordinates[1])) {
+    const auto& x = spec.configuration_box.at(spec.coordinates[0]);
+    const auto& y = spec.configuration_box.at(spec.coordinates[1]);
+    r.push_back({parse_scalar<double>(x.first), parse_scalar<double>(y.first)});
+    r.push_back({parse_scalar<double>(x.second), parse_scalar<double>(y.second)});
+  }
+  return r;
+}
+
 /// The configuration plane of a two-coordinate model: {q : some a_k(q) < 0} shaded, each a_k = 0
-/// drawn (marching squares) and labelled on its infeasible side, the path coloured by mode, the
-/// events circled. The view is the path's bounding box padded by 25% a side, at least 1 wide, then
-/// widened to the plot's aspect ratio so that both axes have the same scale.
-void plane(std::ostream& o, double top, const std::vector<Point>& pts, const json& events, const ModelSpec& spec) {
+/// drawn (marching squares) in its constraint's colour and labelled on its infeasible side, the path
+/// coloured by mode, the events circled, each mode visited for zero time (a chain) a diamond in its
+/// colour. The view is the bounding box of the path and of region_corners() padded by 25% a side, at
+/// least 1 wide, then widened to the plot's aspect ratio so that both axes have the same scale.
+void plane(std::ostream& o, double top, const std::vector<Point>& pts, const json& events, const ModelSpec& spec,
+           const std::vector<Mode>& modes, const std::vector<Instant>& instants) {
   const ConstraintSet& K = spec.K;
   double lo[2] = {kInf, kInf}, hi[2] = {-kInf, -kInf}, w[2], c[2];
   for (const auto& p : pts)
     for (std::size_t i = 0; i < 2; ++i)
       if (std::isfinite(p.q.at(i))) lo[i] = std::min(lo[i], p.q[i]), hi[i] = std::max(hi[i], p.q[i]);
+  for (const auto& v : region_corners(spec))
+    for (std::size_t i = 0; i < 2; ++i) lo[i] = std::min(lo[i], v[i]), hi[i] = std::max(hi[i], v[i]);
   for (int i = 0; i < 2; ++i) {
     if (!(lo[i] <= hi[i])) lo[i] = hi[i] = 0;  // no finite point
     c[i] = (lo[i] + hi[i]) / 2, w[i] = std::max(1.0, 1.5 * (hi[i] - lo[i]));
@@ -106,7 +145,7 @@ void plane(std::ostream& o, double top, const std::vector<Point>& pts, const jso
       }
     }
     if (d.empty()) continue;
-    o << "<path d=\"" << d.substr(1) << "\" fill=\"none\" stroke=\"#555\" stroke-width=\"1\"/>\n";
+    o << "<path d=\"" << d.substr(1) << "\" fill=\"none\" stroke=\"" << constraint_colour(k) << "\" stroke-width=\"1.3\"/>\n";
     const auto ki = static_cast<Eigen::Index>(k);
     const double gx = gaps(label.first + dx, label.second)[ki] - gaps(label.first - dx, label.second)[ki];
     const double gy = gaps(label.first, label.second + dy)[ki] - gaps(label.first, label.second - dy)[ki];
@@ -115,11 +154,10 @@ void plane(std::ostream& o, double top, const std::vector<Point>& pts, const jso
     if (lx < f.left + 8 || lx > f.left + f.width - 8 || ly < f.top + 8 || ly > f.top + f.height - 8)
       lx = f.X(label.first) + 11 * gx / norm, ly = f.Y(label.second) - 11 * gy / norm;  // …unless that leaves the frame
     o << "<text x=\"" << px(lx) << "\" y=\"" << px(ly + 4)
-      << "\" text-anchor=\"middle\" font-size=\"12\" font-style=\"italic\" fill=\"#333\">a<tspan font-size=\"9\" dy=\"3\">"
+      << "\" text-anchor=\"middle\" font-size=\"12\" font-style=\"italic\" fill=\"" << constraint_colour(k) << "\">a<tspan font-size=\"9\" dy=\"3\">"
       << esc(K[k].name) << "</tspan></text>\n";
   }
   // The path: one polyline per arc (run of equal j), continued to the next arc's first point.
-  const std::vector<Mode> modes = modes_in_order(pts);
   for (std::size_t b = 0, e = 0; b < pts.size(); b = e) {
     while (e < pts.size() && pts[e].j == pts[b].j) ++e;
     std::vector<XY> arc;
@@ -131,10 +169,16 @@ void plane(std::ostream& o, double top, const std::vector<Point>& pts, const jso
   for (const auto& e : events)
     if (e.contains("q") && e["q"].size() == 2)
       o << "<circle cx=\"" << px(f.X(num(e["q"][0]))) << "\" cy=\"" << px(f.Y(num(e["q"][1]))) << "\" r=\"4\" fill=\"white\" stroke=\"#000\" stroke-width=\"1.5\"/>\n";
+  for (const auto& x : instants)
+    if (x.q.size() == 2) diamond(o, f.X(x.q[0]), f.Y(x.q[1]), 6, mode_colour(modes, x.mode));
   std::vector<Entry> entries;
   for (std::size_t i = 0; i < modes.size(); ++i) entries.push_back({"mode " + K.label(modes[i]), colour(i)});
   entries.push_back({"start", "#000", '.'});
   entries.push_back({"event", "#000", 'o'});
+  std::vector<Mode> marked;
+  for (const auto& x : instants)
+    if (std::find(marked.begin(), marked.end(), x.mode) == marked.end())
+      marked.push_back(x.mode), entries.push_back({"mode " + K.label(x.mode) + " for zero time", mode_colour(modes, x.mode), 'v'});
   entries.push_back({"some a_k < 0", "#d9d9d9", 'b'});
   legend(o, kLeft + kPlotW + 20, top, "path", entries);
 }
@@ -145,9 +189,11 @@ struct Series {
   std::vector<XY> pts;
 };
 
-/// A time plot of the series, with every event time as a dashed vertical line.
+/// A time plot of the series, with every event time as a dashed vertical line and each mode visited
+/// for zero time a diamond in its colour on the frame's top edge, labelled.
 void time_panel(std::ostream& o, double top, const std::string& title, const std::string& yname, const std::vector<Series>& series,
-                const std::vector<double>& event_times, double t0, double t1) {
+                const std::vector<double>& event_times, double t0, double t1, const std::vector<Mode>& modes,
+                const std::vector<Instant>& instants, const ConstraintSet& K) {
   double lo = 0, hi = 0;
   for (const auto& s : series)
     for (const auto& [t, v] : s.pts)
@@ -172,6 +218,18 @@ void time_panel(std::ostream& o, double top, const std::string& title, const std
     o << "<text x=\"" << px(f.left + f.width / 2) << "\" y=\"" << px(f.top + f.height / 2) << "\" text-anchor=\"middle\" font-size=\"12\" fill=\"#777\">"
       << "no contact force on any arc</text>\n";
   entries.push_back({"event", "#888", 'd'});
+  double last_mark = -kInf;
+  for (const auto& x : instants) {
+    if (std::abs(f.X(x.t) - last_mark) < 1) continue;  // one per instant
+    last_mark = f.X(x.t);
+    diamond(o, last_mark, f.top, 5, mode_colour(modes, x.mode));
+    std::string chain;
+    for (const auto& y : instants)
+      if (y.t == x.t) chain += (chain.empty() ? "" : ", ") + K.label(y.mode);
+    o << "<text x=\"" << px(last_mark + 7) << "\" y=\"" << px(f.top - 4) << "\" font-size=\"10\" fill=\"#333\">" << esc(chain + " at t = " + number(x.t))
+      << "</text>\n";
+  }
+  if (!instants.empty()) entries.push_back({"mode for zero time", "#fff", 'v'});
   legend(o, kLeft + kPlotW + 20, f.top, "constraint", entries);
 }
 
@@ -186,23 +244,23 @@ void write_svg(std::ostream& out, const nlohmann::json& simulation, const ModelS
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << height << "\" viewBox=\"0 0 " << kWidth << " "
       << height << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   std::string status = simulation.value("status", std::string("?"));
-  if (simulation.contains("final") && simulation["final"].contains("t")) {
-    char b[64];
-    std::snprintf(b, sizeof b, " at t = %.6g", num(simulation["final"]["t"]));
-    status += b;
-  }
+  if (simulation.contains("final") && simulation["final"].contains("t")) status += " at t = " + number(num(simulation["final"]["t"]));
   out << "<text x=\"" << px(kLeft) << "\" y=\"22\" font-size=\"15\" font-weight=\"bold\" fill=\"#222\">" << esc(spec.name) << ": " << esc(status)
       << ", " << events.size() << (events.size() == 1 ? " event" : " events") << "</text>\n";
   double top = kTitleH;
   if (drawn) bodies(out, top, pts, spec), top += kBodiesH + kPanelExtra;
-  if (planar) plane(out, top, pts, events, spec), top += kPlaneH + kPanelExtra;
+  std::vector<Mode> modes = modes_in_order(pts);
+  const std::vector<Instant> instants = instantaneous_modes(events, K);
+  for (const auto& x : instants)  // a mode visited only for zero time has no point: its colour follows
+    if (std::find(modes.begin(), modes.end(), x.mode) == modes.end()) modes.push_back(x.mode);
+  if (planar) plane(out, top, pts, events, spec, modes, instants), top += kPlaneH + kPanelExtra;
 
   std::vector<double> event_times;
   for (const auto& e : events) event_times.push_back(num(e.at("t")));
   const double t0 = pts.empty() ? 0 : pts.front().t, t1 = pts.empty() ? 1 : pts.back().t;
   std::vector<Series> gaps, forces;
   for (std::size_t k = 0; k < K.size(); ++k) {
-    Series g{K[k].name, colour(k), {}}, l = g;
+    Series g{K[k].name, constraint_colour(k), {}}, l = g;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       g.pts.emplace_back(pts[i].t, k < pts[i].gaps.size() ? pts[i].gaps[k] : kNaN);
       if (i > 0 && pts[i].j != pts[i - 1].j) l.pts.emplace_back(pts[i].t, kNaN);  // λ may jump at an event
@@ -212,8 +270,9 @@ void write_svg(std::ostream& out, const nlohmann::json& simulation, const ModelS
     if (std::any_of(l.pts.begin(), l.pts.end(), [](const XY& x) { return std::isfinite(x.second); })) forces.push_back(std::move(l));
   }
   const double span = t1 > t0 ? t1 : t0 + 1;
-  time_panel(out, top, "gaps a_k(q(t))", "gap", gaps, event_times, t0, span);
-  time_panel(out, top + kTimeH + kPanelExtra, "contact forces λ_k(t) (absent outside the mode)", "λ", forces, event_times, t0, span);
+  time_panel(out, top, "gaps a_k(q(t))", "gap", gaps, event_times, t0, span, modes, instants, K);
+  time_panel(out, top + kTimeH + kPanelExtra, "contact forces λ_k(t) (absent outside the mode)", "λ", forces, event_times, t0, span, modes,
+             instants, K);
   out << "</svg>\n";
 }
 

@@ -33,6 +33,21 @@ const char* colour(std::size_t i) {
   return palette[i % 10];
 }
 
+const char* constraint_colour(std::size_t k) {
+  static const char* const palette[] = {"#1b5e20", "#4a148c", "#b71c1c", "#0d47a1", "#e65100", "#3e2723",
+                                        "#006064", "#616161", "#880e4f", "#212121"};
+  return palette[k % 10];
+}
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "NaN" : v > 0 ? "∞" : "−∞";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  std::string s = b;
+  if (s == "-0") s = "0";
+  return s;
+}
+
 /// A JSON number, or a number written as a string (all digits in mp50/mp100, "p/q"); null → NaN.
 double num(const json& x) {
   if (x.is_number()) return x.get<double>();
@@ -89,6 +104,8 @@ void legend(std::ostream& o, double x, double y, const std::string& title, const
     if (e.symbol == 'l' || e.symbol == 'd')
       o << "<line x1=\"" << px(x) << "\" y1=\"" << px(cy) << "\" x2=\"" << px(x + 22) << "\" y2=\"" << px(cy) << "\" stroke=\"" << e.colour
         << "\" stroke-width=\"" << (e.symbol == 'l' ? 2.5 : 1) << (e.symbol == 'd' ? "\" stroke-dasharray=\"4,3" : "") << "\"/>";
+    else if (e.symbol == 'v')
+      diamond(o, x + 11, cy, 5, e.colour);
     else if (e.symbol == 'b')
       o << "<rect x=\"" << px(x + 3) << "\" y=\"" << px(cy - 6) << "\" width=\"16\" height=\"12\" fill=\"" << e.colour << "\" stroke=\"#999\"/>";
     else
@@ -151,6 +168,24 @@ std::vector<Mode> modes_in_order(const std::vector<Point>& pts) {
 
 const char* mode_colour(const std::vector<Mode>& modes, Mode m) {
   return colour(static_cast<std::size_t>(std::find(modes.begin(), modes.end(), m) - modes.begin()));
+}
+
+std::vector<Instant> instantaneous_modes(const json& events, const ConstraintSet& K) {
+  std::vector<Instant> r;
+  for (std::size_t i = 0; i + 1 < events.size(); ++i) {
+    const json &e = events[i], &next = events[i + 1];
+    if (num(e.at("t")) != num(next.at("t")) || e.at("to") != next.at("from")) continue;
+    Instant x{K.mode(e["to"].get<std::vector<std::string>>()), num(e["t"]), {}};
+    if (e.contains("q"))
+      for (const auto& v : e["q"]) x.q.push_back(num(v));
+    r.push_back(std::move(x));
+  }
+  return r;
+}
+
+void diamond(std::ostream& o, double x, double y, double r, const std::string& fill) {
+  o << "<path d=\"M" << px(x) << " " << px(y - r) << " L" << px(x + r) << " " << px(y) << " L" << px(x) << " " << px(y + r) << " L" << px(x - r) << " "
+    << px(y) << " z\" fill=\"" << fill << "\" stroke=\"#000\" stroke-width=\"1.2\"/>\n";
 }
 
 }  // namespace rbhd::svg

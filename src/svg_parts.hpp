@@ -23,8 +23,13 @@ constexpr double kWidth = 800, kLeft = 70, kPlotW = 560;  // the legend sits rig
 constexpr double kTitleH = 40, kBodiesH = 320;
 constexpr double kPanelExtra = 20 + 60;  // a panel: its title, the plot area, the axis labels and a gap
 
-/// The i-th colour of a ten-colour palette (modes and constraints).
+/// The i-th colour of the modes' ten-colour palette (paths, strobe, the regions of a figure).
 const char* colour(std::size_t i);
+/// The k-th colour of the constraints' palette (gaps, forces, the level sets a_k = 0): darker hues
+/// and greys, none of them a mode's colour, so that mode 1 and constraint 1 never look alike.
+const char* constraint_colour(std::size_t k);
+/// A number for people: four significant digits, trailing zeros dropped, never "-0".
+std::string number(double v);
 /// A JSON number, or a number written as a string (all digits in mp50/mp100, "p/q"); null → NaN.
 double num(const json& x);
 /// Text made safe for XML character data and attribute values.
@@ -45,7 +50,7 @@ Frame equal_scales(double left, double top, double width, double height, const d
 /// Grid lines and labels at about six "nice" ticks, the frame and the axis names.
 void axes(std::ostream& o, const Frame& f, const std::string& xname, const std::string& yname);
 
-/// One legend row: its symbol ('l' line, 'd' dashed line, 'b' box, 'o' circle, '.' dot) and colour.
+/// One legend row: its symbol ('l' line, 'd' dashed line, 'b' box, 'o' circle, '.' dot, 'v' diamond) and colour.
 struct Entry {
   std::string label, colour;
   char symbol = 'l';
@@ -70,6 +75,17 @@ std::vector<Point> points(const json& simulation, const ConstraintSet& K);
 std::vector<Mode> modes_in_order(const std::vector<Point>& pts);
 /// colour(i) of the mode i of modes_in_order.
 const char* mode_colour(const std::vector<Mode>& modes, Mode m);
+
+/// A mode visited for zero time: entered by an event and left by the next one at the same instant
+/// (a chain, docs/conventions.md §6), e.g. an impact into {3} and at once liftoff to {}.
+struct Instant {
+  Mode mode;
+  double t;
+  std::vector<double> q;
+};
+std::vector<Instant> instantaneous_modes(const json& events, const ConstraintSet& K);
+/// A diamond at pixel (x, y) in `fill`, outlined in black.
+void diamond(std::ostream& o, double x, double y, double r, const std::string& fill);
 
 /// The strobe of the model's drawing (src/svg_bodies.cpp), a panel of kBodiesH + kPanelExtra pixels
 /// from `top`. Precondition: !spec.drawing.empty().

@@ -31,7 +31,7 @@ gtest_discover_tests(rbhd_properties DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=1000 seed=20261213")
 
 add_executable(rbhd_io_tests test_io.cpp fuzz_io.cpp test_simulate_models.cpp test_trend.cpp test_guard_search.cpp
-  test_points.cpp test_drawing.cpp)
+  test_points.cpp test_drawing.cpp test_figure.cpp)
 target_link_libraries(rbhd_io_tests PRIVATE rbhd_testing rbhd_io rapidcheck rapidcheck_gtest)
 target_compile_definitions(rbhd_io_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
 target_compile_options(rbhd_io_tests PRIVATE ${RBHD_WARNINGS})
@@ -133,6 +133,19 @@ rbhd_cli_test(mode_zero "guard ${chapter} --mode 0 --q 0,0 --qd 1,0 --u 0,-10" -
 rbhd_cli_test(mode_braces "guard ${chapter} --mode {} --q 0,0 --qd 1,0 --u 0,-10" -DGOLDEN=${golden}/chapter_guard_0.txt)
 rbhd_cli_test(mode_unknown "guard ${chapter} --mode 15 --q 0,0 --qd 1,0" -DEXPECT_RC=2 "-DSTDERR_MATCH=usage: --mode 15: '15' is not a constraint")
 rbhd_cli_test(mode_unknown_long "guard ${rocking_at} --mode LR --qd 0,0,0" -DEXPECT_RC=2 "-DSTDERR_MATCH=usage: --mode LR: 'LR' is not a constraint")
+# rbhd figure (issue 16 §6): the cones of the guard at the chapter's corner of walls 1 and 4, of qd⁻ and of u at rest.
+rbhd_cli_test(figure_velocity "figure ${chapter} velocity --mode 0 --q -1,1" -DGOLDEN=${golden}/chapter_figure_velocity_0.txt)
+rbhd_cli_test(figure_input "figure ${chapter} input --mode 1 --q -1,1" -DGOLDEN=${golden}/chapter_figure_input_1.txt)
+rbhd_cli_test(figure_line "figure ${chapter} velocity --mode 1 --q -1,1 --u 0,1" -DGOLDEN=${golden}/chapter_figure_velocity_1.txt)
+rbhd_cli_test(figure_svg "figure ${chapter} velocity --mode 0 --q -1,1 --svg ${CMAKE_CURRENT_BINARY_DIR}/cli_figure.svg"
+              -DGOLDEN=${golden}/chapter_figure_velocity_0.txt)
+rbhd_cli_test(figure_not_planar "figure ${PROJECT_SOURCE_DIR}/examples/models/bar.json velocity --mode {} --q 0,1,0" -DEXPECT_RC=1
+              "-DSTDERR_MATCH=not_supported: figure: the model has 3 coordinates")
+rbhd_cli_test(figure_nonlinear "figure ${PROJECT_SOURCE_DIR}/examples/models/bead.json input --mode circle --q 0,1" -DEXPECT_RC=1
+              "-DSTDERR_MATCH=not_supported: figure: the model is not polyhedral")
+# A zero in double is 0.0, not -0.0 (A_1 qd = 0·(−1) + (−1)·0 = −0.0 in IEEE arithmetic; the JSON line keeps it).
+rbhd_cli_test(guard_explain_double "guard ${chapter} --mode 1 --q 0,1 --qd -1,0 --u 0,1 --scalar double --explain"
+              -DGOLDEN=${golden}/chapter_guard_1_explain_double.txt)
 
 # The fuzz properties of the readers under AddressSanitizer + UndefinedBehaviorSanitizer in every
 # build (issue "Model files…", §4): the model parser, the expression parser and the JSON-lines oracle

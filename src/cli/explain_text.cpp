@@ -1,6 +1,7 @@
 // The explanations of `--explain` (guard, domain, reset, modes) and `achievable --why` for people
 // (docs/protocol.md §3; docs/learn.md): the JSON answer's explanation fields, one line each, in the
 // chapter's notation (modes by label, each condition with its value and the equation it comes from).
+#include "cli/text.hpp"
 #include "rbhd/core/constraints.hpp"
 
 #include <nlohmann/json.hpp>
@@ -14,7 +15,7 @@ namespace {
 
 using json = nlohmann::json;
 
-std::string text(const json& x) { return x.is_null() ? "—" : x.is_string() ? x.get<std::string>() : x.dump(); }
+std::string text(const json& x) { return cli::number_text(x); }
 
 std::string mode(const ConstraintSet& K, const json& names) { return K.label(K.mode(names.get<std::vector<std::string>>())); }
 

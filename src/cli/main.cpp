@@ -2,6 +2,7 @@
 // Every command builds one oracle request (docs/protocol.md §4) and prints its answer, as text for
 // people (the chapter's notation, src/cli/text.cpp) or, with --json, the JSON line.
 #include "cli/text.hpp"
+#include "rbhd/io/figure.hpp"
 #include "rbhd/io/oracle.hpp"
 #include "rbhd/io/plot.hpp"
 
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
   // building all twelve); every one for --help, a misspelt command or none.
   const std::string first = argc > 1 ? argv[1] : "";
   static const char* const commands[] = {"modes", "transitions", "check", "query", "achievable", "domain", "flow", "guard",
-                                         "reset", "simulate", "compare", "scenarios"};
+                                         "reset", "simulate", "compare", "scenarios", "figure"};
   const bool known = std::find(std::begin(commands), std::end(commands), first) != std::end(commands);
   const auto want = [&](const char* name) { return !known || first == name; };
   // What each command answers, with an example (docs/protocol.md §3).
@@ -139,6 +140,23 @@ int main(int argc, char** argv) {
     cmp->add_option("--vel-tol", vel_tol, "a velocity within this is zero (default gap-tol / median row spacing)");
     cmp->add_option("--tol", compare_tol, "agreement tolerance, relative (default 1e-9)");
     cmp->add_option("--svg", svg, "draw the reference and the candidate overlaid to this SVG file");
+  }
+  std::string figure_kind;
+  if (want("figure")) {
+    auto* fig = app.add_subcommand("figure", "for a planar polyhedral model: the plane of velocities qd⁻ (velocity) or of inputs u at "
+                                             "rest (input) cut into the cones where the guard (5) of mode I at q has one answer, which "
+                                             "qd⁻ (u) go to which mode; exact, in rational.\n  e.g. rbhd figure examples/models/chapter.json "
+                                             "velocity --mode 0 --q -1,1 --svg corner.svg");
+    fig->add_option("model", model_path, "model file (JSON)")->required();
+    fig->add_option("kind", figure_kind, "velocity (the plane of qd⁻) or input (the plane of u, with qd = 0)")
+        ->required()->check(CLI::IsMember({"velocity", "input"}));
+    fig->add_option("--mode", mode, mode_help)->required();
+    fig->add_option("--q", q, "configuration, comma-separated (a corner: where two walls touch)")->required();
+    fig->add_option("--u", u, "velocity: the input, comma-separated (default 0)");
+    fig->add_option("--t", t, "time");
+    fig->add_option("--param", params, "override a parameter: name=value");
+    fig->add_option("--svg", svg, "draw the figure to this SVG file");
+    fig->add_flag("--json", as_json, "print the figure's regions as JSON");
   }
   std::string scenario_action;
   std::vector<std::string> scenario_args;
@@ -228,6 +246,28 @@ int main(int argc, char** argv) {
     for (const auto& [key, value] : {std::pair{"gap_tol", gap_tol}, std::pair{"vel_tol", vel_tol}, std::pair{"tol", compare_tol}})
       if (!value.empty()) req[key] = value;
     if (!svg.empty()) req["trajectory"] = true;
+  }
+  if (op == "figure") {
+    req["kind"] = figure_kind;
+    json fig;
+    try {
+      fig = rbhd::figure(*oracle, req);
+    } catch (const rbhd::Error& e) {
+      std::cerr << "rbhd: " << e.code() << ": " << e.what() << "\n";
+      return rbhd::is_query_error(e.code()) ? 1 : 2;
+    }
+    if (!svg.empty()) {
+      std::ofstream file(svg);
+      if (file) rbhd::write_figure_svg(file, fig, oracle->spec());
+      if (!file) {
+        std::cerr << "rbhd: cannot write " << svg << "\n";
+        return 2;
+      }
+    }
+    fig["ok"] = true;
+    if (as_json) std::cout << fig.dump() << "\n";
+    else rbhd::cli::print_text(op, fig, oracle->spec().K, true);
+    return 0;
   }
   if (op == "simulate" && (progress || isatty(STDERR_FILENO))) {
     oracle->on_progress([](const std::string& t, std::size_t events) {

@@ -50,6 +50,14 @@ json mode_names(const ConstraintSet& K, const std::string& option, std::string s
   return a;
 }
 
+std::string number_text(const json& x) {
+  if (x.is_null()) return "—";
+  std::string s = x.is_string() ? x.get<std::string>() : x.dump();
+  const std::size_t e = s.find_first_of("eE");
+  if (s.size() > 1 && s[0] == '-' && s.find_first_not_of("0.", 1) >= std::min(e, s.size())) s.erase(0, 1);  // −0, −0.0, −0e+00
+  return s;
+}
+
 namespace {
 
 std::string label(const ConstraintSet& K, const json& names) {
@@ -66,20 +74,20 @@ std::string set_label(const ConstraintSet& K, const json& names) {
 
 std::string vec_text(const json& a) {
   std::string s = "(";
-  for (std::size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + (a[i].is_string() ? a[i].get<std::string>() : a[i].dump());
+  for (std::size_t i = 0; i < a.size(); ++i) s += (i ? ", " : "") + number_text(a[i]);
   return s + ")";
 }
 
 std::string map_text(const json& o) {
   std::string s;
-  for (const auto& [k, v] : o.items()) s += (s.empty() ? "" : ", ") + k + " = " + (v.is_string() ? v.get<std::string>() : v.dump());
+  for (const auto& [k, v] : o.items()) s += (s.empty() ? "" : ", ") + k + " = " + number_text(v);
   return s.empty() ? "—" : s;
 }
 
 /// ", margin m" where the answer has one (not null).
 std::string margin_text(const json& x) {
   if (!x.contains("margin") || x["margin"].is_null()) return "";
-  return ", margin " + (x["margin"].is_string() ? x["margin"].get<std::string>() : x["margin"].dump());
+  return ", margin " + number_text(x["margin"]);
 }
 
 }  // namespace
@@ -111,7 +119,7 @@ void print_text(const std::string& op, const json& a, const ConstraintSet& K, bo
     o << (a["in_domain"].get<bool>() ? "in the domain\n" : "not in the domain:\n");
     for (const auto& v : a["violations"])
       o << "  " << v["kind"].get<std::string>() << " of " << v["constraint"].get<std::string>() << " = "
-        << (v["value"].is_string() ? v["value"].get<std::string>() : v["value"].dump()) << "\n";
+        << number_text(v["value"]) << "\n";
   } else if (op == "flow") {
     o << "q̈ = " << vec_text(a["qdd"]) << "\nλ: " << map_text(a["lambda"]) << "\nU(λ): " << map_text(a["U"])
       << "\nslip: " << map_text(a["slip"]) << "\nmotion unique: " << a["motion_unique"] << ", force unique: " << a["force_unique"] << "\n";
@@ -134,7 +142,7 @@ void print_text(const std::string& op, const json& a, const ConstraintSet& K, bo
       o << "trends read to order " << order
         << (a["trend_decided"].get<bool>() ? "" : "; still zero there, so the answer is provisional") << "\n";
   } else if (op == "simulate") {
-    const auto text = [](const json& x) { return x.is_string() ? x.get<std::string>() : x.dump(); };
+    const auto text = [](const json& x) { return number_text(x); };
     for (const auto& e : a["events"]) {
       o << "t = " << text(e["t"]) << ", j = " << e["j"] << ": " << label(K, e["from"]) << " → " << label(K, e["to"]) << "  "
         << e["cause"].get<std::string>() << (e["constraint"].is_null() ? "" : " of " + e["constraint"].get<std::string>()) << " ("
@@ -151,6 +159,25 @@ void print_text(const std::string& op, const json& a, const ConstraintSet& K, bo
     if (a.contains("accumulation") && !a["accumulation"].is_null())
       o << "  t∞ ∈ [" << text(a["accumulation"]["lower"]) << ", " << text(a["accumulation"]["upper"]) << "]\n";
     o << "  " << a["stats"]["steps"] << " steps, " << a["stats"]["evaluations"] << " evaluations, " << a["events"].size() << " events\n";
+  } else if (op == "figure") {
+    const auto answer = [&](const json& it) {
+      const json& r = a["answers"][it["answer"].get<std::size_t>()];
+      std::string m;
+      for (const auto& c : r["admissible"]) m += (m.empty() ? "" : " | ") + label(K, c["mode"]) + (c["slip"].empty() ? "" : " slip " + map_text(c["slip"]));
+      const bool stays = r["stays"].get<bool>(), outlet = r["outlet"].get<bool>();
+      return (m.empty() ? "none (no admissible mode)" : m) + "  (" + r["case"].get<std::string>() + ", scope " + set_label(K, r["scope"]) +
+             (outlet ? ", outlet" : stays ? "" : ", not staying yet not in the outlet (8)") + ")";
+    };
+    const bool input = a["kind"] == "input";
+    o << "the guard of mode " << label(K, a["mode"]) << " at q = " << vec_text(a["q"]) << (input ? ", at rest" : ", u = " + vec_text(a["u"]))
+      << ", touching " << set_label(K, a["touching"]) << ": " << (input ? "the plane of u" : "the plane of qd⁻") << "\n";
+    if (a["domain"] == "line") o << "in D_I (3) only along A_I qd⁻ = 0: its two rays\n";
+    if (a["domain"] == "point") o << "in D_I (3) only at qd⁻ = 0\n";
+    o << (input ? "cones about u₀ = " + vec_text(a["apex"]) + " (no force), " : std::string("")) << "counter-clockwise, exact (rational):\n";
+    for (const auto& it : a["items"])
+      o << "  " << (it["type"] == "ray" ? "ray " + vec_text(it["direction"]) : "cone " + vec_text(it["from"]) + " to " + vec_text(it["to"])) << ": "
+        << answer(it) << (it.value("constant", true) ? "" : "  (not constant: its samples disagree)") << "\n";
+    o << "  " << (input ? "u = u₀" : "qd⁻ = 0") << ": " << answer(a["origin"]) << "\n";
   } else if (op == "check") {
     o << (a["valid"].get<bool>() ? "valid" : "invalid") << (a["polyhedral"].get<bool>() ? " (polyhedral: exact answers)" : "") << "\n";
     for (const auto& p : a["problems"]) o << "  " << p["code"].get<std::string>() << ": " << p["message"].get<std::string>() << "\n";

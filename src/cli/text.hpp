@@ -21,6 +21,10 @@ std::vector<std::string> split(const std::string& s);
 /// concatenated ("12") and "0" for the empty mode. The constraint names, or a usage error naming `option`.
 nlohmann::json mode_names(const ConstraintSet& K, const std::string& option, std::string s);
 
+/// A number of an answer for people: a string as it is (exact digits, "p/q"), a JSON number as the
+/// JSON line writes it; a negative zero (−0.0 in double: e.g. −A_k qd with A_k qd = 0) is written 0.
+std::string number_text(const nlohmann::json& x);
+
 /// The answer of `op` for people, in the chapter's notation.
 void print_text(const std::string& op, const nlohmann::json& a, const ConstraintSet& K, bool polyhedral);
 

@@ -9,6 +9,9 @@
 namespace rbhd {
 
 namespace detail {
+/// A value in an explanation's text: a zero is "0", never "-0" (in double −0.0 arises as 0·(−1)).
+template <class S> std::string shown(const S& x) { return to_string(x == S(0) ? S(0) : S(x)); }
+
 /// A condition "quantity > 0" (strict) or "≥ 0" at its value, decided as the guard's LP decides its
 /// rows: the sign under the tolerance of the terms that formed it (docs/conventions.md §7).
 template <class S> Condition<S> condition(std::string what, const S& value, const S& scale, bool strict, const char* equation) {
@@ -118,15 +121,15 @@ template <class S> GuardExplanation<S> explain_guard(const Snapshot<S>& x, Mode 
   // The scope: (6) for an impact, (7) otherwise.
   for (std::size_t i = 0; i < K.size(); ++i) {
     const std::size_t a = K.alpha(i);
-    const auto gap = "a_" + K[a].name + " = " + to_string(S(x.gap[static_cast<Eigen::Index>(a)]));
+    const auto gap = "a_" + K[a].name + " = " + detail::shown(S(x.gap[static_cast<Eigen::Index>(a)]));
     ScopeRow r{i, g.scope.contains(i), "", g.kind == Case::impulsive ? "(6)" : "(7)"};
     if (!x.touching(a)) {
       r.reason = gap + " ≠ 0";
     } else if (g.kind == Case::impulsive) {
       r.reason = "a_" + K[a].name + " = 0";
     } else {
-      r.reason = "a_" + K[a].name + " = 0, A_" + K[i].name + " qd = " + to_string(S(x.velocity(i)));
-      if (a != i) r.reason += ", A_" + K[a].name + " qd = " + to_string(S(x.velocity(a)));
+      r.reason = "a_" + K[a].name + " = 0, A_" + K[i].name + " qd = " + detail::shown(S(x.velocity(i)));
+      if (a != i) r.reason += ", A_" + K[a].name + " qd = " + detail::shown(S(x.velocity(a)));
     }
     e.why_scope.push_back(std::move(r));
   }
