@@ -145,7 +145,7 @@ void plane(std::ostream& o, double top, const std::vector<Point>& pts, const jso
       }
     }
     if (d.empty()) continue;
-    o << "<path d=\"" << d.substr(1) << "\" fill=\"none\" stroke=\"" << constraint_colour(k) << "\" stroke-width=\"1.3\"/>\n";
+    o << "<path d=\"" << d.substr(1) << "\" fill=\"none\" stroke=\"" << constraint_colour(k) << "\" stroke-width=\"1.5\"/>\n";  // solid: a dash would restart in every cell
     const auto ki = static_cast<Eigen::Index>(k);
     const double gx = gaps(label.first + dx, label.second)[ki] - gaps(label.first - dx, label.second)[ki];
     const double gy = gaps(label.first, label.second + dy)[ki] - gaps(label.first, label.second - dy)[ki];
@@ -185,7 +185,7 @@ void plane(std::ostream& o, double top, const std::vector<Point>& pts, const jso
 
 /// A series of a time plot: (t, value) points, NaN values breaking the line.
 struct Series {
-  std::string label, colour;
+  std::string label, colour, dash;
   std::vector<XY> pts;
 };
 
@@ -213,7 +213,7 @@ void time_panel(std::ostream& o, double top, const std::string& title, const std
   if (lo < 0 && hi > 0)
     o << "<line x1=\"" << px(f.left) << "\" y1=\"" << px(f.Y(0)) << "\" x2=\"" << px(f.left + f.width) << "\" y2=\"" << px(f.Y(0)) << "\" stroke=\"#aaa\"/>\n";
   std::vector<Entry> entries;
-  for (const auto& s : series) polyline(o, f, s.pts, s.colour, 1.8), entries.push_back({s.label, s.colour});
+  for (const auto& s : series) polyline(o, f, s.pts, s.colour, 1.8, s.dash), entries.push_back({s.label, s.colour, 'l', s.dash});
   if (series.empty())
     o << "<text x=\"" << px(f.left + f.width / 2) << "\" y=\"" << px(f.top + f.height / 2) << "\" text-anchor=\"middle\" font-size=\"12\" fill=\"#777\">"
       << "no contact force on any arc</text>\n";
@@ -226,8 +226,8 @@ void time_panel(std::ostream& o, double top, const std::string& title, const std
     std::string chain;
     for (const auto& y : instants)
       if (y.t == x.t) chain += (chain.empty() ? "" : ", ") + K.label(y.mode);
-    o << "<text x=\"" << px(last_mark + 7) << "\" y=\"" << px(f.top - 4) << "\" font-size=\"10\" fill=\"#333\">" << esc(chain + " at t = " + number(x.t))
-      << "</text>\n";
+    o << "<text x=\"" << px(last_mark + 7) << "\" y=\"" << px(f.top + 14) << "\" font-size=\"10\" fill=\"#333\" stroke=\"white\" stroke-width=\"3\" "
+      << "paint-order=\"stroke\">" << esc(chain + " for zero time at t = " + number(x.t)) << "</text>\n";
   }
   if (!instants.empty()) entries.push_back({"mode for zero time", "#fff", 'v'});
   legend(o, kLeft + kPlotW + 20, f.top, "constraint", entries);
@@ -260,7 +260,7 @@ void write_svg(std::ostream& out, const nlohmann::json& simulation, const ModelS
   const double t0 = pts.empty() ? 0 : pts.front().t, t1 = pts.empty() ? 1 : pts.back().t;
   std::vector<Series> gaps, forces;
   for (std::size_t k = 0; k < K.size(); ++k) {
-    Series g{K[k].name, constraint_colour(k), {}}, l = g;
+    Series g{K[k].name, constraint_colour(k), constraint_dash(k), {}}, l = g;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       g.pts.emplace_back(pts[i].t, k < pts[i].gaps.size() ? pts[i].gaps[k] : kNaN);
       if (i > 0 && pts[i].j != pts[i - 1].j) l.pts.emplace_back(pts[i].t, kNaN);  // λ may jump at an event

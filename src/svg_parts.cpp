@@ -34,9 +34,16 @@ const char* colour(std::size_t i) {
 }
 
 const char* constraint_colour(std::size_t k) {
-  static const char* const palette[] = {"#1b5e20", "#4a148c", "#b71c1c", "#0d47a1", "#e65100", "#3e2723",
-                                        "#006064", "#616161", "#880e4f", "#212121"};
+  // Dark, and ordered away from the modes' first hues (blue, red, green, orange): charcoal, violet,
+  // teal, gold, magenta, indigo, dark orange, grey, black, wine.
+  static const char* const palette[] = {"#3b3b3b", "#7b3294", "#008080", "#8c6d1f", "#c51b7d",
+                                        "#542788", "#b35806", "#878787", "#1a1a1a", "#67001f"};
   return palette[k % 10];
+}
+
+const char* constraint_dash(std::size_t k) {
+  static const char* const dash[] = {"", "7,3", "2,2.5", "9,3,2,3"};
+  return dash[k % 4];
 }
 
 std::string number(double v) {
@@ -103,7 +110,8 @@ void legend(std::ostream& o, double x, double y, const std::string& title, const
     const double cy = y + 26 + 17 * static_cast<double>(i);
     if (e.symbol == 'l' || e.symbol == 'd')
       o << "<line x1=\"" << px(x) << "\" y1=\"" << px(cy) << "\" x2=\"" << px(x + 22) << "\" y2=\"" << px(cy) << "\" stroke=\"" << e.colour
-        << "\" stroke-width=\"" << (e.symbol == 'l' ? 2.5 : 1) << (e.symbol == 'd' ? "\" stroke-dasharray=\"4,3" : "") << "\"/>";
+        << "\" stroke-width=\"" << (e.symbol == 'l' ? 2.5 : 1) << (e.symbol == 'd' ? "\" stroke-dasharray=\"4,3" : "")
+        << (e.symbol == 'l' && !e.dash.empty() ? "\" stroke-dasharray=\"" + e.dash : "") << "\"/>";
     else if (e.symbol == 'v')
       diamond(o, x + 11, cy, 5, e.colour);
     else if (e.symbol == 'b')
@@ -117,7 +125,7 @@ void legend(std::ostream& o, double x, double y, const std::string& title, const
 }
 
 /// A path through the finite points; a non-finite point breaks the line (an isolated point is a dot).
-void polyline(std::ostream& o, const Frame& f, const std::vector<XY>& pts, const std::string& colour, double width) {
+void polyline(std::ostream& o, const Frame& f, const std::vector<XY>& pts, const std::string& colour, double width, const std::string& dash) {
   std::string d;
   int run = 0;
   for (const auto& [x, y] : pts) {
@@ -129,7 +137,8 @@ void polyline(std::ostream& o, const Frame& f, const std::vector<XY>& pts, const
   if (run == 1) d += " l0 0";
   if (!d.empty())
     o << "<path d=\"" << d.substr(1) << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << width
-      << "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
+      << (dash.empty() ? "" : "\" stroke-dasharray=\"" + dash) << "\" stroke-linejoin=\"round\" stroke-linecap=\"" << (dash.empty() ? "round" : "butt")
+      << "\"/>\n";
 }
 
 std::vector<Point> points(const json& simulation, const ConstraintSet& K) {

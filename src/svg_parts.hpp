@@ -28,6 +28,10 @@ const char* colour(std::size_t i);
 /// The k-th colour of the constraints' palette (gaps, forces, the level sets a_k = 0): darker hues
 /// and greys, none of them a mode's colour, so that mode 1 and constraint 1 never look alike.
 const char* constraint_colour(std::size_t k);
+/// The k-th constraint's dash pattern (SVG stroke-dasharray; "" for solid): solid, dashed, dotted,
+/// dash-dot, repeating. With constraint_colour it tells constraints apart from modes, whose paths are
+/// solid and bright.
+const char* constraint_dash(std::size_t k);
 /// A number for people: four significant digits, trailing zeros dropped, never "-0".
 std::string number(double v);
 /// A JSON number, or a number written as a string (all digits in mp50/mp100, "p/q"); null → NaN.
@@ -54,11 +58,13 @@ void axes(std::ostream& o, const Frame& f, const std::string& xname, const std::
 struct Entry {
   std::string label, colour;
   char symbol = 'l';
+  std::string dash = "";  ///< a line's dash pattern ('l')
 };
 void legend(std::ostream& o, double x, double y, const std::string& title, const std::vector<Entry>& entries);
 
 /// A path through the finite points; a non-finite point breaks the line (an isolated point is a dot).
-void polyline(std::ostream& o, const Frame& f, const std::vector<XY>& pts, const std::string& colour, double width);
+void polyline(std::ostream& o, const Frame& f, const std::vector<XY>& pts, const std::string& colour, double width,
+              const std::string& dash = "");
 
 /// A panel's bold title at height `top`.
 void title(std::ostream& o, double top, const std::string& text);

@@ -185,9 +185,10 @@ TEST(SimulateSvg, ModesForZeroTimeAreMarkedAndTheWholeRegionIsInView) {
   const std::string svg = out.str();
   // The region's corners (−2, −1), (1, −1), (2, 1), (−1, 1) are in view though the path is near (0, 0).
   for (const char* tick : {">-2<", ">2<"}) EXPECT_NE(svg.find(tick), std::string::npos) << tick;
-  EXPECT_NE(svg.find("#1b5e20"), std::string::npos);  // constraint 1's colour, not mode colour 0
+  EXPECT_NE(svg.find("stroke=\"#3b3b3b\" stroke-width=\"1.8\""), std::string::npos);  // gap 1 in constraint 1's colour, not mode 0's
+  EXPECT_NE(svg.find("stroke=\"#7b3294\" stroke-width=\"1.8\" stroke-dasharray=\"7,3\""), std::string::npos);  // gap 2, dashed
   EXPECT_NE(svg.find("mode 1 for zero time"), std::string::npos);
-  EXPECT_NE(svg.find(">1 at t = 0.2042<"), std::string::npos);  // rounded for display: t = 5 − √23
+  EXPECT_NE(svg.find(">1 for zero time at t = 0.2042<"), std::string::npos);  // rounded for display: t = 5 − √23
   EXPECT_EQ(count(svg, "stroke-width=\"1.2\"/>"), 3u + 3u);  // the diamonds: in the plane and both time panels, and in their legends
 }
 
