@@ -99,12 +99,12 @@ void write_figure_svg(std::ostream& out, const json& fig, const ModelSpec& spec)
       << "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"8\" stroke=\"#bbb\" stroke-width=\"2\"/></pattern>"
       << "<marker id=\"arrow\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" markerWidth=\"8\" markerHeight=\"8\" orient=\"auto-start-reverse\">"
       << "<path d=\"M0 0 L10 5 L0 10 z\" fill=\"#222\"/></marker></defs>\n";
-  const std::string what = input ? "which inputs u at rest (qd = 0) give which mode" : "which velocities qd⁻ go to which mode";
-  text(out, kLeft, 24, esc(spec.name) + ": the guard of mode " + esc(Il) + " at q = " + esc(point_text(fig["q"])) + ", " + what,
+  const std::string what = input ? "which u at rest (qd = 0) give which mode" : "which qd⁻ go to which mode";
+  text(out, kLeft, 24, esc(spec.name) + ": the guard of mode " + esc(Il) + " at q = " + esc(point_text(fig["q"])) + ": " + what,
        " font-size=\"15\" font-weight=\"bold\" fill=\"#222\"");
   text(out, kLeft, 44,
-       esc((input ? std::string("") : "u = " + point_text(fig["u"]) + ", ") + "touching {" + K.label(K.mode(fig["touching"].get<std::vector<std::string>>())) +
-           "}; each region is labelled with the modes the guard (5) admits there (rational, exact)"),
+       esc((input || fig["u"].empty() ? std::string("") : "u = " + point_text(fig["u"]) + ", ") + "touching " + set_text(K, fig["touching"]) +
+           "; each region is labelled with the modes the guard (5) admits there (rational, exact)"),
        " font-size=\"12\" fill=\"#333\"");
   text(out, kLeft, 62,
        esc(input ? "the regions are cones about u₀ = " + point_text(fig["apex"]) + ", where the force Y₀ + G u is zero; boundary rays drawn thick"
@@ -133,7 +133,14 @@ void write_figure_svg(std::ostream& out, const json& fig, const ModelSpec& spec)
     std::string d = "M" + px(f.X(ax)) + " " + px(f.Y(ay));
     for (int i = 0, n = static_cast<int>(std::ceil((b - a) / 0.02)); i <= n; ++i) d += " L" + X(R, a + (b - a) * i / n) + " " + Y(R, a + (b - a) * i / n);
     out << "<path d=\"" << d << " z\" fill=\"" << paint(answer_of(it)) << "\" fill-opacity=\"0.28\"/>\n";
-    const double mid = (a + b) / 2, r = (b - a) < 0.35 ? 1.0 * s : 0.62 * s;
+    const double mid = (a + b) / 2;
+    // Farther out in a narrow cone (past the rays' own labels at 0.8) or along a normal's arrow and name.
+    bool crowded = false;
+    for (const auto& n : fig["normals"]) {
+      const auto [nx, ny] = unit(n["direction"]);
+      crowded = crowded || std::abs(std::remainder(mid - std::atan2(ny, nx), 2 * kPi)) < 0.3;
+    }
+    const double r = (b - a) < 0.6 ? 1.12 * s : crowded ? 0.95 * s : 0.62 * s;
     labels += "<text x=\"" + X(r, mid) + "\" y=\"" + px(Yd(r, mid) + 5) + "\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\" fill=\"" +
               paint(answer_of(it)) + "\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" + esc(label(K, answers[answer_of(it)])) +
               (it["constant"].get<bool>() ? "" : " (not constant)") + "</text>\n";
@@ -152,7 +159,7 @@ void write_figure_svg(std::ostream& out, const json& fig, const ModelSpec& spec)
         << paint(answer_of(it)) << "\" stroke-width=\"4\"/>\n";
     const std::size_t prev = answer_of(items[(i + items.size() - 1) % items.size()]), next = answer_of(items[(i + 1) % items.size()]);
     if (fig["domain"] != "plane" || (prev != answer_of(it) && next != answer_of(it)))  // a ray with an answer of its own
-      labels += "<text x=\"" + px(Xd(1.1 * s, th) - 11 * std::sin(th)) + "\" y=\"" + px(Yd(1.1 * s, th) - 11 * std::cos(th) + 4) + "\" text-anchor=\"middle\" font-size=\"12\" font-weight=\"bold\" fill=\"" +
+      labels += "<text x=\"" + px(Xd(0.8 * s, th) - 11 * std::sin(th)) + "\" y=\"" + px(Yd(0.8 * s, th) - 11 * std::cos(th) + 4) + "\" text-anchor=\"middle\" font-size=\"12\" font-weight=\"bold\" fill=\"" +
                 paint(answer_of(it)) + "\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" + esc(label(K, answers[answer_of(it)])) + "</text>\n";
   }
   out << "</g>\n";
@@ -189,15 +196,15 @@ void write_figure_svg(std::ostream& out, const json& fig, const ModelSpec& spec)
     else
       out << "<circle cx=\"" << px(kLegendX + 8) << "\" cy=\"" << px(y - 4) << "\" r=\"5\" fill=\"" << paint(i) << "\" stroke=\"#000\" stroke-width=\"1.5\"/>\n";
     const std::string place = w.find('c') != std::string::npos ? "" : w.find('r') != std::string::npos ? ", on a ray" : ", at the apex only";
-    text(out, kLegendX + 24, y, esc(label(K, a)) + "  <tspan font-weight=\"normal\" fill=\"#333\">" + esc(a["case"].get<std::string>()) + ", scope " +
-                                    esc(set_text(K, a["scope"])) + esc(place) + "</tspan>",
+    text(out, kLegendX + 24, y, esc(label(K, a)) + "  <tspan font-weight=\"normal\" fill=\"#333\">" + esc(a["case"].get<std::string>() + place) + "</tspan>",
          (" font-size=\"12\" font-weight=\"bold\" fill=\"" + std::string(paint(i)) + "\"").c_str());
     const bool stays = a["stays"].get<bool>(), outlet = a["outlet"].get<bool>();
     text(out, kLegendX + 24, y + 15,
          esc((guards.empty() ? "no admissible mode" : guards) +
              (outlet ? "; in the outlet (8)" : stays ? "" : "; " + Il + " not admissible, yet not in the outlet (8)")),
          " font-size=\"11\" fill=\"#333\"");
-    text(out, kLegendX + 24, y + 29, esc(iv ? "(5) with scope (6); qd⁺, P̂ by (9)" : "(5) with scope (7); q̈, λ by (4)"), " font-size=\"11\" fill=\"#666\"");
+    text(out, kLegendX + 24, y + 29, esc("(5) with scope " + set_text(K, a["scope"]) + (iv ? " by (6); qd⁺, P̂ by (9)" : " by (7); q̈, λ by (4)")),
+         " font-size=\"11\" fill=\"#666\"");
     y += 48;
   }
   y += 6;

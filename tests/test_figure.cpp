@@ -129,14 +129,38 @@ TEST(Figure, EveryCornerAndModeOfTheChapterAgreesWithTheGuard) {
   }
 }
 
-TEST(Figure, FrictionAndGravityGiveConesAboutTheForceFreeInput) {
-  // floor_friction.json: a point on a floor, μ = 1/2; the input figure's apex is where Y₀ + G u = 0.
+TEST(Figure, FrictionGivesTheConeAndGravityMovesTheApex) {
+  // floor_friction.json: a point on a floor, μ = 1/2: it sticks for u in the cone |u_x| ≤ −u_y / 2.
   Oracle oracle(load_model(model_path("floor_friction.json")));
   const json fig = figure(oracle, {{"kind", "input"}, {"mode", {"floor", "slide"}}, {"q", {"0", "0"}}});
   check_regions(oracle, fig);
-  std::string labels = outline(oracle, fig);
-  EXPECT_NE(labels.find("cone({floor},fa)"), std::string::npos) << labels;  // sliding one way
-  EXPECT_NE(labels.find("cone({floor,slide},fa)"), std::string::npos) << labels;  // sticking inside the cone
+  const std::string labels = outline(oracle, fig);
+  EXPECT_EQ(labels, "ray({floor},fa) cone({},fa) ray({floor},fa) cone({floor},fa) ray({floor,slide},fa) cone({floor,slide},fa) "
+                    "ray({floor,slide},fa) cone({floor},fa)");
+  EXPECT_EQ(fig["items"][4]["direction"], json::array({"-1", "-2"}));
+  // The same floor under gravity g = 10 (Y₀ = (0, −10)): the cones' apex is u₀ = (0, 10), where f = 0.
+  Oracle heavy(parse_model(R"({"coordinates": ["x", "y"], "parameters": {"g": "10"}, "inputs": ["ux", "uy"],
+      "mass_matrix": [["1", "0"], ["0", "1"]], "forces": ["ux", "uy - g"],
+      "constraints": [{"name": "floor", "gap": "y"}, {"name": "slide", "tangent_of": "floor", "row": ["1", "0"], "friction": "1/2"}]})",
+                           "heavy.json"));
+  const json h = figure(heavy, {{"kind", "input"}, {"mode", {"floor", "slide"}}, {"q", {"0", "0"}}});
+  EXPECT_EQ(h["apex"], json::array({"0", "10"}));
+  EXPECT_EQ(outline(heavy, h), labels);
+  check_regions(heavy, h);
+}
+
+TEST(Figure, RedundantRowsUnderGravityAndPainleveAgreeWithTheGuard) {
+  // vgroove.json: two frictional walls in 2 dimensions (4 rows; the full mode's matrix is singular,
+  // its boundaries come from the smaller candidates); painleve.json: several answers on one cone.
+  Oracle groove(load_model(model_path("vgroove.json")));
+  const json v = figure(groove, {{"kind", "velocity"}, {"mode", json::array()}, {"q", {"0", "0"}}});
+  check_regions(groove, v);
+  EXPECT_EQ(outline(groove, v).find("cone({L,Lt,R,Rt},iv)") != std::string::npos, true) << outline(groove, v);
+  Oracle painleve(load_model(model_path("painleve.json")));
+  const json p = figure(painleve, {{"kind", "input"}, {"mode", {"n", "t"}}, {"q", {"0", "0"}}});
+  check_regions(painleve, p);
+  EXPECT_NE(outline(painleve, p).find("cone(0|n|nt,fa)"), std::string::npos) << outline(painleve, p);  // indeterminate
+  check_regions(painleve, figure(painleve, {{"kind", "velocity"}, {"mode", json::array()}, {"q", {"0", "0"}}, {"u", {"-2", "-1"}}}));
 }
 
 TEST(Figure, ModelsThatAreNotPlanarPolyhedralAreRefusedSayingWhy) {
@@ -168,7 +192,7 @@ TEST(Figure, SvgHasARegionPerConeTheNormalsAndTheLegend) {
   const std::string svg = out.str();
   EXPECT_EQ(count(svg, "fill-opacity=\"0.28\""), 4u);  // the four cones
   EXPECT_EQ(count(svg, "marker-end=\"url(#arrow)\""), 2u + 1u);  // A_1, A_4 and the legend's arrow
-  for (const char* s : {"G_{0,14}", "G_{0,4}", "G_{0,1}", "stays in 0", "(5) with scope (6)", "(5) with scope (7)", "touching {14}"})
+  for (const char* s : {"G_{0,14}", "G_{0,4}", "G_{0,1}", "stays in 0", "(5) with scope {14} by (6)", "(5) with scope {} by (7)", "touching {14}"})
     EXPECT_NE(svg.find(s), std::string::npos) << s;
   EXPECT_EQ(svg.find("nan"), std::string::npos);
 }

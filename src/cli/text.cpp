@@ -169,7 +169,7 @@ void print_text(const std::string& op, const json& a, const ConstraintSet& K, bo
              (outlet ? ", outlet" : stays ? "" : ", not staying yet not in the outlet (8)") + ")";
     };
     const bool input = a["kind"] == "input";
-    o << "the guard of mode " << label(K, a["mode"]) << " at q = " << vec_text(a["q"]) << (input ? ", at rest" : ", u = " + vec_text(a["u"]))
+    o << "the guard of mode " << label(K, a["mode"]) << " at q = " << vec_text(a["q"]) << (input ? ", at rest" : a["u"].empty() ? "" : ", u = " + vec_text(a["u"]))
       << ", touching " << set_label(K, a["touching"]) << ": " << (input ? "the plane of u" : "the plane of qd⁻") << "\n";
     if (a["domain"] == "line") o << "in D_I (3) only along A_I qd⁻ = 0: its two rays\n";
     if (a["domain"] == "point") o << "in D_I (3) only at qd⁻ = 0\n";
