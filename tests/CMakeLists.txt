@@ -92,6 +92,10 @@ rbhd_cli_test(learn_5 "guard ${chapter} --mode 1 --q 2,1 --qd 0,0 --u 0,1 --scal
               "-DSTDOUT_MATCH=stays: no, outlet: no.*  1: rejected.*fails  .A_2 q̈ . Ȧ_2 qd. > 0: 0 .*  12: admissible")
 rbhd_cli_test(learn_6 "reset ${chapter} --from 1 --to 2 --q 2,1 --qd 1,0 --scalar rational --explain"
               "-DSTDOUT_MATCH=qd⁺ = .1/5, 2/5.*warning: this state is not in G_1,2: the guard of 1 .impulsive. sends it to 12")
+rbhd_cli_test(learn_7 "figure ${chapter} velocity --mode 0 --q -1,1"
+              "-DSTDOUT_MATCH=  cone \\(1, 0\\) to \\(0, 1\\): 1  \\(impulsive.*  cone \\(0, 1\\) to \\(-2, 1\\): 14  \\(impulsive.*  cone \\(-2, 1\\) to \\(-1, -2\\): 4  \\(impulsive")
+rbhd_cli_test(learn_8 "figure ${chapter} input --mode 1 --q -1,1"
+              "-DSTDOUT_MATCH=  ray \\(0, 1\\): 14  \\(non-impulsive, scope {14}, not staying yet not in the outlet \\(8\\)\\)")
 rbhd_cli_test(outside_domain "flow ${chapter} --mode 1 --q 0,0 --qd 0,0" -DEXPECT_RC=1 "-DSTDERR_MATCH=state_not_in_domain")
 rbhd_cli_test(missing_model "modes ${CMAKE_CURRENT_SOURCE_DIR}/golden/no_such_model.json" -DEXPECT_RC=2 "-DSTDERR_MATCH=cannot read")
 rbhd_cli_test(bad_scalar "modes ${chapter} --scalar quad" -DEXPECT_RC=2)
