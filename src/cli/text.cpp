@@ -175,7 +175,9 @@ void print_text(const std::string& op, const json& a, const ConstraintSet& K, bo
     if (a["domain"] == "point") o << "in D_I (3) only at qd⁻ = 0\n";
     o << (input ? "cones about u₀ = " + vec_text(a["apex"]) + " (no force), " : std::string("")) << "counter-clockwise, exact (rational):\n";
     for (const auto& it : a["items"])
-      o << "  " << (it["type"] == "ray" ? "ray " + vec_text(it["direction"]) : "cone " + vec_text(it["from"]) + " to " + vec_text(it["to"])) << ": "
+      o << "  " << (it["type"] == "ray"          ? "ray " + vec_text(it["direction"])
+             : it["from"] == it["to"] ? std::string("every direction")
+                                      : "cone " + vec_text(it["from"]) + " to " + vec_text(it["to"])) << ": "
         << answer(it) << (it.value("constant", true) ? "" : "  (not constant: its samples disagree)") << "\n";
     o << "  " << (input ? "u = u₀" : "qd⁻ = 0") << ": " << answer(a["origin"]) << "\n";
   } else if (op == "check") {
