@@ -42,7 +42,7 @@ Dir primitive(const Dir& d) {
 
 json text(const Dir& d) { return json::array({to_string(d.x), to_string(d.y)}); }
 
-/// The rows ℓ (in x) of every condition of (5) of every candidate (J, s) whose contact matrix
+/// The rows ℓ (in x) of every condition of (5) of every candidate (J, s) (|J| ≤ 2 = n) whose contact matrix
 /// A_J M⁻¹ B_J is invertible: with W = A_J M⁻¹ B_J, the impulse (or force) −W⁻¹ A_J x and the
 /// velocity (or acceleration) x + M⁻¹ B_J (−W⁻¹ A_J x) (docs/conventions.md §2, §4). A candidate whose
 /// matrix is singular has a set of solutions; its boundaries are not listed, and the samples' check
@@ -53,15 +53,16 @@ std::vector<Row> condition_rows(const PolyhedralModel<R>& P, const std::vector<s
   std::vector<Row> out;
   for (std::size_t r : rows) out.push_back(A.row(static_cast<Eigen::Index>(r)));  // the case and the scope: A_i x = 0
   const std::size_t c = rows.size();
-  for (std::uint64_t bits = 1; bits < (std::uint64_t{1} << c); ++bits) {
-    std::vector<std::size_t> J, sliding;
-    for (std::size_t i = 0; i < c; ++i)
-      if ((bits >> i) & 1u) J.push_back(rows[i]);
-    if (J.size() > 2) continue;  // n = 2: W is singular
+  for (std::size_t p = 0; p < c * c; ++p) {  // J = {rows[i], rows[j]}, i ≤ j: with n = 2 a larger J has W singular
+    const std::size_t i = p / c, j = p % c;
+    if (j < i) continue;
+    std::vector<std::size_t> J{rows[i]}, sliding;
+    if (j > i) J.push_back(rows[j]);
     const auto in_J = [&](std::size_t k) { return std::find(J.begin(), J.end(), k) != J.end(); };
     if (std::any_of(J.begin(), J.end(), [&](std::size_t k) { return !in_J(K.alpha(k)); })) continue;  // α(J) ⊆ J
     for (std::size_t r : rows)
       if (!K.is_normal(r) && !in_J(r) && in_J(K.alpha(r))) sliding.push_back(r);
+    RBHD_THROW_UNLESS(sliding.size() <= 16, "not_supported", "figure: " << sliding.size() << " sliding rows at one contact set: too many slip signs");
     const auto m = static_cast<Eigen::Index>(J.size());
     Mat<R> AJ(m, 2);
     for (Eigen::Index j = 0; j < m; ++j) AJ.row(j) = A.row(static_cast<Eigen::Index>(J[static_cast<std::size_t>(j)]));
