@@ -138,7 +138,7 @@ void write_figure_svg(std::ostream& out, const json& fig, const ModelSpec& spec)
     bool crowded = false;
     for (const auto& n : fig["normals"]) {
       const auto [nx, ny] = unit(n["direction"]);
-      crowded = crowded || std::abs(std::remainder(mid - std::atan2(ny, nx), 2 * kPi)) < 0.3;
+      crowded = crowded || std::abs(std::remainder(mid - std::atan2(ny, nx), 2 * kPi)) < 0.45;
     }
     const double r = (b - a) < 0.6 ? 1.12 * s : crowded ? 0.95 * s : 0.62 * s;
     labels += "<text x=\"" + X(r, mid) + "\" y=\"" + px(Yd(r, mid) + 5) + "\" text-anchor=\"middle\" font-size=\"15\" font-weight=\"bold\" fill=\"" +
