@@ -33,6 +33,28 @@ const char* colour(std::size_t i) {
   return palette[i % 10];
 }
 
+const char* constraint_colour(std::size_t k) {
+  // Dark, and ordered away from the modes' first hues (blue, red, green, orange): charcoal, violet,
+  // teal, gold, magenta, indigo, dark orange, grey, black, wine.
+  static const char* const palette[] = {"#3b3b3b", "#7b3294", "#008080", "#8c6d1f", "#c51b7d",
+                                        "#542788", "#b35806", "#878787", "#1a1a1a", "#67001f"};
+  return palette[k % 10];
+}
+
+const char* constraint_dash(std::size_t k) {
+  static const char* const dash[] = {"", "7,3", "2,2.5", "9,3,2,3"};
+  return dash[k % 4];
+}
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "NaN" : v > 0 ? "∞" : "−∞";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  std::string s = b;
+  if (s == "-0") s = "0";
+  return s;
+}
+
 /// A JSON number, or a number written as a string (all digits in mp50/mp100, "p/q"); null → NaN.
 double num(const json& x) {
   if (x.is_number()) return x.get<double>();
@@ -88,7 +110,10 @@ void legend(std::ostream& o, double x, double y, const std::string& title, const
     const double cy = y + 26 + 17 * static_cast<double>(i);
     if (e.symbol == 'l' || e.symbol == 'd')
       o << "<line x1=\"" << px(x) << "\" y1=\"" << px(cy) << "\" x2=\"" << px(x + 22) << "\" y2=\"" << px(cy) << "\" stroke=\"" << e.colour
-        << "\" stroke-width=\"" << (e.symbol == 'l' ? 2.5 : 1) << (e.symbol == 'd' ? "\" stroke-dasharray=\"4,3" : "") << "\"/>";
+        << "\" stroke-width=\"" << (e.symbol == 'l' ? 2.5 : 1) << (e.symbol == 'd' ? "\" stroke-dasharray=\"4,3" : "")
+        << (e.symbol == 'l' && !e.dash.empty() ? "\" stroke-dasharray=\"" + e.dash : "") << "\"/>";
+    else if (e.symbol == 'v')
+      diamond(o, x + 11, cy, 5, e.colour);
     else if (e.symbol == 'b')
       o << "<rect x=\"" << px(x + 3) << "\" y=\"" << px(cy - 6) << "\" width=\"16\" height=\"12\" fill=\"" << e.colour << "\" stroke=\"#999\"/>";
     else
@@ -100,7 +125,7 @@ void legend(std::ostream& o, double x, double y, const std::string& title, const
 }
 
 /// A path through the finite points; a non-finite point breaks the line (an isolated point is a dot).
-void polyline(std::ostream& o, const Frame& f, const std::vector<XY>& pts, const std::string& colour, double width) {
+void polyline(std::ostream& o, const Frame& f, const std::vector<XY>& pts, const std::string& colour, double width, const std::string& dash) {
   std::string d;
   int run = 0;
   for (const auto& [x, y] : pts) {
@@ -112,7 +137,8 @@ void polyline(std::ostream& o, const Frame& f, const std::vector<XY>& pts, const
   if (run == 1) d += " l0 0";
   if (!d.empty())
     o << "<path d=\"" << d.substr(1) << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << width
-      << "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
+      << (dash.empty() ? "" : "\" stroke-dasharray=\"" + dash) << "\" stroke-linejoin=\"round\" stroke-linecap=\"" << (dash.empty() ? "round" : "butt")
+      << "\"/>\n";
 }
 
 std::vector<Point> points(const json& simulation, const ConstraintSet& K) {
@@ -151,6 +177,24 @@ std::vector<Mode> modes_in_order(const std::vector<Point>& pts) {
 
 const char* mode_colour(const std::vector<Mode>& modes, Mode m) {
   return colour(static_cast<std::size_t>(std::find(modes.begin(), modes.end(), m) - modes.begin()));
+}
+
+std::vector<Instant> instantaneous_modes(const json& events, const ConstraintSet& K) {
+  std::vector<Instant> r;
+  for (std::size_t i = 0; i + 1 < events.size(); ++i) {
+    const json &e = events[i], &next = events[i + 1];
+    if (num(e.at("t")) != num(next.at("t")) || e.at("to") != next.at("from")) continue;
+    Instant x{K.mode(e["to"].get<std::vector<std::string>>()), num(e["t"]), {}};
+    if (e.contains("q"))
+      for (const auto& v : e["q"]) x.q.push_back(num(v));
+    r.push_back(std::move(x));
+  }
+  return r;
+}
+
+void diamond(std::ostream& o, double x, double y, double r, const std::string& fill) {
+  o << "<path d=\"M" << px(x) << " " << px(y - r) << " L" << px(x + r) << " " << px(y) << " L" << px(x) << " " << px(y + r) << " L" << px(x - r) << " "
+    << px(y) << " z\" fill=\"" << fill << "\" stroke=\"#000\" stroke-width=\"1.2\"/>\n";
 }
 
 }  // namespace rbhd::svg
