@@ -69,6 +69,33 @@ TEST(Compare, OwnCsvAgreesAtRoundingLevel) {
   }
 }
 
+// The rocking block's impacts accumulate at t∞ (Zeno): its CSV has no row between the last impact
+// and the limit (the execution jumps from the last impact to t∞), so that impact and the limit are one
+// change of its contact set, {L,Lt} → {L,Lt,R,Rt}. compare matches that one event to both reference
+// events, marked unresolved, instead of two missing and one extra; every other impact is matched exactly.
+TEST(Compare, ImpactsCloserThanTheRowsAreOneUnresolvedEvent) {
+  Oracle o(load_model(model_path("rocking_block.json")));
+  const json req = {{"mode", {"L", "Lt"}}, {"q", {0, 0.5 * std::sin(0.1) + std::cos(0.1), 0.1}}, {"qd", {0, 0, 0}}, {"until", 3},
+                    {"zeno", "continue"}};
+  const json a = compare_csv(o, own_csv(o, req, "rocking_block"));
+  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+  EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
+  ASSERT_EQ(a["events"].size(), 14u);
+  EXPECT_TRUE(a["extra_events"].empty()) << a["extra_events"].dump();
+  for (std::size_t i = 0; i < 14; ++i) {
+    const json& e = a["events"][i];
+    EXPECT_FALSE(e["missing"].get<bool>()) << e.dump();
+    EXPECT_EQ(e["unresolved"].get<bool>(), i >= 12) << e.dump();
+    if (i < 12) {
+      EXPECT_EQ(e["dt"].get<double>(), 0) << e.dump();
+    }
+  }
+  EXPECT_EQ(a["events"][13]["cause"], "zeno_limit");
+  EXPECT_EQ(a["events"][12]["t_candidate"], a["events"][13]["t_candidate"]);
+  EXPECT_EQ(a["impacts_checked"], 12u);  // not at the unresolved event: its next row is the limit, not the impact's qd⁺
+  EXPECT_TRUE(a["reset_violations"].empty()) << a["reset_violations"].dump();
+}
+
 // The box's modes are written "BL,BLt": the CSV's mode field is quoted (RFC 4180) and reads back.
 TEST(Compare, OwnCsvWithCommasInTheModeReadsBack) {
   Oracle o(load_model(model_path("box.json")));
@@ -211,6 +238,96 @@ TEST(Compare, BadCandidatesGetCodedErrorsNamingRowAndColumn) {
   EXPECT_EQ(e["code"], "dimension_mismatch");
   e = error_of("t,q_x,q_y,qd_x,qd_y\n0,\"0,1,0,0\n");
   EXPECT_EQ(e["code"], "parse_error");
+}
+
+/// The chapter's point pushed by u(t) = (1, −4t) from rest at the origin, every 0.01 to t = 1.3, with
+/// its u_ux, u_uy columns: x = t²/2, y = −2t³/3 until wall 3 (y = −1) at T3 = (3/2)^(1/3), where the
+/// plastic impact stops ẏ (rows before and after it at T3) and the point slides along the wall.
+json pushed_rows(bool with_input) {
+  const double T3 = std::cbrt(1.5);
+  json rows = json::array();
+  const auto add = [&](double t, bool after) {
+    const bool on_wall = after || t > T3;
+    json r = {t, t * t / 2, on_wall ? -1.0 : -2 * t * t * t / 3, t, on_wall ? 0.0 : -2 * t * t};
+    if (with_input) r.push_back(1.0), r.push_back(-4 * t);
+    rows.push_back(r);
+  };
+  for (int k = 0; k <= 130; ++k) {
+    const double t = k * 0.01;
+    if (t > T3 && (k - 1) * 0.01 < T3) add(T3, false), add(T3, true);
+    add(t, false);
+  }
+  return rows;
+}
+
+json compare_chapter(const json& rows, json extra) {
+  Oracle o(load_model(model_path("chapter.json")));
+  extra["op"] = "compare", extra["rows"] = rows;
+  return o.answer(extra);
+}
+
+const json pushed_columns = {"t", "q_x", "q_y", "qd_x", "qd_y", "u_ux", "u_uy"};
+
+// The reference runs under the candidate's own input, piecewise linear between its rows (exact here:
+// u is linear in t), so the closed form agrees; under a constant u instead it does not.
+TEST(Compare, PerRowInputsDriveTheReference) {
+  const double T3 = std::cbrt(1.5);
+  json a = compare_chapter(pushed_rows(true), json{{"columns", pushed_columns}});
+  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+  EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
+  EXPECT_EQ(a["reference"]["input"], "candidate");
+  ASSERT_EQ(a["events"].size(), 1u) << a["events"].dump();
+  EXPECT_EQ(a["events"][0]["to"], json{"3"});
+  EXPECT_NEAR(a["events"][0]["t_reference"].get<double>(), T3, 1e-12);
+  EXPECT_LT(a["max_state_error"]["total"]["relative"].get<double>(), 1e-12);
+  a = compare_chapter(pushed_rows(false), json{{"u", {1, -2}}});
+  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+  EXPECT_EQ(a["reference"]["input"], "constant");
+  EXPECT_EQ(a["verdict"], "differs");
+  EXPECT_GT(a["max_state_error"]["total"]["relative"].get<double>(), 1e-2);
+}
+
+TEST(Compare, BadInputColumnsGetCodedErrorsNamingRowAndColumn) {
+  json a = compare_chapter(pushed_rows(true), json{{"columns", pushed_columns}, {"u", {1, 0}}});
+  EXPECT_EQ(a["error"]["code"], "usage") << a.dump();
+  json rows = pushed_rows(true);
+  for (auto& r : rows) r.erase(r.size() - 1);
+  a = compare_chapter(rows, json{{"columns", {"t", "q_x", "q_y", "qd_x", "qd_y", "u_ux"}}});
+  EXPECT_EQ(a["error"]["code"], "dimension_mismatch") << a.dump();
+  EXPECT_NE(a["error"]["message"].get<std::string>().find("gives 1 of the 2 input columns u_ux, u_uy"), std::string::npos) << a.dump();
+  a = compare_chapter(pushed_rows(true), json{{"columns", {"t", "q_x", "q_y", "qd_x", "qd_y", "u_ux", "u_uz"}}});
+  EXPECT_EQ(a["error"]["code"], "dimension_mismatch") << a.dump();
+  EXPECT_NE(a["error"]["message"].get<std::string>().find("column 'u_uz' names no input of chapter-example"), std::string::npos)
+      << a.dump();
+  rows = pushed_rows(true);
+  rows[4][6] = "nan";
+  a = compare_chapter(rows, json{{"columns", pushed_columns}});
+  EXPECT_EQ(a["error"]["code"], "not_a_number") << a.dump();
+  EXPECT_NE(a["error"]["message"].get<std::string>().find("rows[4], column 'u_uy'"), std::string::npos) << a.dump();
+  rows = pushed_rows(true);
+  rows[7].erase(6);
+  a = compare_chapter(rows, json{{"columns", pushed_columns}});
+  EXPECT_EQ(a["error"]["code"], "dimension_mismatch") << a.dump();
+  EXPECT_NE(a["error"]["message"].get<std::string>().find("rows[7] has 6 fields, the header 7"), std::string::npos) << a.dump();
+  // the ball has no inputs: a u_ column is an error, not ignored
+  const std::string path = ::testing::TempDir() + "rbhd_compare_u.csv";
+  std::ofstream(path) << "t,q_x,q_y,qd_x,qd_y,u_0\n0,0,1,0,0,0\n0.1,0,0.95,0,-1,0\n";
+  Oracle o(load_model(model_path("ball.json")));
+  a = compare_csv(o, path);
+  EXPECT_EQ(a["error"]["code"], "dimension_mismatch") << a.dump();
+  EXPECT_NE(a["error"]["message"].get<std::string>().find("column 'u_0' names no input of ball (it has no inputs)"), std::string::npos)
+      << a.dump();
+}
+
+TEST(CompareCsv, TheCandidateInputIsPiecewiseLinearAndTakesTheLaterRowAtAJump) {
+  CandidateTrajectory c;
+  c.t = {0, 1, 1, 3};
+  c.u = {Vec<double>::Constant(1, 0), Vec<double>::Constant(1, 2), Vec<double>::Constant(1, 10), Vec<double>::Constant(1, 14)};
+  EXPECT_EQ(candidate_input(c, -1)[0], 0);
+  EXPECT_EQ(candidate_input(c, 0.5)[0], 1);
+  EXPECT_EQ(candidate_input(c, 1)[0], 10);
+  EXPECT_EQ(candidate_input(c, 2)[0], 12);
+  EXPECT_EQ(candidate_input(c, 5)[0], 14);
 }
 
 TEST(CompareCsv, Rfc4180QuotedFieldsHoldCommasQuotesAndLineBreaks) {

@@ -133,8 +133,7 @@ scenario("bar_drop_tilted", "bar", [], ["0", "1", "3/10"], ["0", "0", "0"], "1",
          "one end lands, the bar pivots on it and the other end lands: two impacts, nonlinear gaps",
          closed=tilted_bar(1, mp.mpf(1) / 2, mp.mpf(3) / 10), closed_text="closed form (first impact): t = √(2(y₀ − l sin θ₀)/g)")
 scenario("box_tumble", "box", [], ["0", "3/5", "1/2"], ["2", "0", "3"], "3",
-         "a box with friction thrown spinning: impacts, stick/slip, rocking, tumbling to rest on one face",
-         scalar="mp50", tol="1e-30")
+         "a box with friction thrown spinning: impacts, stick/slip, rocking, tumbling to rest on one face")
 scenario("disk_slide_to_roll", "disk", ["floor"], ["0", "1/2", "0"], ["3", "0", "0"], "1",
          "sliding turns to rolling (slip_to_stick) where the contact point's velocity reaches zero",
          closed=disk_roll(3, mp.mpf(3) / 10), closed_text="closed form: t = v₀/(3μg), ẋ⁺ = 2v₀/3")
@@ -188,7 +187,7 @@ scenario("block_slide_3d", "block_3d", ["floor"], ["0", "0", "0"], ["2", "0", "-
          closed=block3d(2, -1, mp.mpf(2) / 5), closed_text="closed form: t = |v_z|/(μg), |v_x|/(μg)")
 scenario("cube_edge_3d", "cube_edge_3d", [], ["0", "1/2", "0", "7/10"], ["1", "0", "1/2", "0"], "3/5",
          "3-D: a cube falls onto an edge while sliding along it, pivots onto a face, and slides to rest under friction pyramids",
-         scalar="mp50", tol="1e-30")
+         scalar="mp50", tol="1e-30")  # mp100 at 1e-40 stops with step_failure at t = 0.3987 (a stick-to-slip of BLx that at once crosses back)
 
 
 def run(rbhd, s, scalar, tol):

@@ -1,5 +1,6 @@
 """m.compare (the compare op from Python): rbhd's own execution, handed back as a candidate, agrees;
-a candidate of the wrong width is a coded error."""
+a candidate that carries its input u(t) (u_ columns) is compared under that input; a candidate of the
+wrong width is a coded error."""
 import pytest
 
 import rbhd
@@ -31,3 +32,18 @@ def test_a_row_of_the_wrong_width_is_a_coded_error():
     with pytest.raises(rbhd.Error) as e:
         m.compare([[0, 0, 1, 0]])
     assert e.value.code in ("dimension_mismatch", "parse_error")
+
+
+def test_the_candidates_own_input_drives_the_reference():
+    """The chapter's point from rest under u(t) = (1, 2t) (no wall within t ≤ 0.5): x = t²/2, y = t³/3."""
+    m = rbhd.Model(str(MODELS / "chapter.json"))
+    rows = [[t, t * t / 2, t ** 3 / 3, t, t * t, 1.0, 2 * t] for t in (k * 0.01 for k in range(51))]
+    columns = ["t", "q_x", "q_y", "qd_x", "qd_y", "u_ux", "u_uy"]
+    a = m.compare(rows, columns=columns)
+    assert a["verdict"] == "agrees", a["differences"]
+    assert a["reference"]["input"] == "candidate"
+    assert a["max_state_error"]["total"]["relative"] < 1e-12
+    rows[3][6] = float("nan")
+    with pytest.raises(rbhd.Error) as e:
+        m.compare(rows, columns=columns)
+    assert e.value.code == "not_a_number" and "rows[3], column 'u_uy'" in str(e.value)

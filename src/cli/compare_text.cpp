@@ -36,12 +36,14 @@ void print_compare(std::ostream& o, const json& a, const ConstraintSet& K) {
   if (!a["difference"].is_null()) o << " — " << a["difference"].get<std::string>();
   o << "\nstart: mode " << mode(K, a["start"]["mode"]) << " (first state moved " << num(a["start"]["projection"])
     << " onto its manifold); reference: " << a["reference"]["status"].get<std::string>() << " at t = " << num(a["reference"]["t"]) << ", "
-    << a["reference"]["events"] << " events\n";
+    << a["reference"]["events"] << " events, under "
+    << (a["reference"]["input"] == "candidate" ? "the candidate's input (its u_ columns)" : "the constant input") << "\n";
   o << "events (reference → candidate):" << (a["events"].empty() ? " none" : "") << "\n";
   for (const auto& e : a["events"]) {
     o << "  t = " << num(e["t_reference"]) << "  " << mode(K, e["from"]) << " → " << mode(K, e["to"]) << " (" << e["cause"].get<std::string>()
       << (e["constraint"].is_null() ? "" : " of " + e["constraint"].get<std::string>()) << "): ";
     if (e["missing"].get<bool>()) o << "missing in the candidate\n";
+    else if (e["unresolved"].get<bool>()) o << "unresolved: one candidate event at t = " << num(e["t_candidate"]) << " spans it and its neighbours\n";
     else o << "candidate t = " << num(e["t_candidate"]) << ", dt = " << num(e["dt"]) << "\n";
   }
   o << "extra events in the candidate:" << (a["extra_events"].empty() ? " none" : "") << "\n";

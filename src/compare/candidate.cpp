@@ -2,6 +2,7 @@
 // t, q_<coordinate>, qd_<coordinate>, lambda_<constraint> by name.
 #include "rbhd/compare/candidate.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -114,6 +115,23 @@ CandidateTrajectory candidate_from_cells(const ModelSpec& spec, const std::vecto
     const auto it = column.find("lambda_" + spec.K[k].name);
     if (it != column.end()) cl[k] = it->second, r.has_lambda = true;
   }
+  // The input, per row: a u_<input> column for every input of the model, or none.
+  std::vector<std::size_t> cu;
+  std::string inputs;
+  for (const auto& name : spec.inputs) inputs += (inputs.empty() ? "" : ", ") + ("u_" + name);
+  for (const auto& [name, i] : column) {
+    if (name.rfind("u_", 0) != 0) continue;
+    bool known = false;
+    for (const auto& in : spec.inputs) known = known || name == "u_" + in;
+    RBHD_THROW_UNLESS(known, "dimension_mismatch",
+                      source << ": column '" << name << "' names no input of " << spec.name << " ("
+                             << (inputs.empty() ? std::string("it has no inputs") : "its input columns are " + inputs) << ")");
+  }
+  for (const auto& name : spec.inputs)
+    if (column.count("u_" + name)) cu.push_back(column["u_" + name]);
+  RBHD_THROW_UNLESS(cu.empty() || cu.size() == spec.inputs.size(), "dimension_mismatch",
+                    source << ": the header gives " << cu.size() << " of the " << spec.inputs.size() << " input columns " << inputs
+                           << " (a candidate gives its input u as every u_ column or none)");
   RBHD_THROW_UNLESS(rows.size() >= 2, "dimension_mismatch", source << ": a trajectory needs at least two rows, it has " << rows.size());
   const auto n = spec.n();
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -136,12 +154,28 @@ CandidateTrajectory candidate_from_cells(const ModelSpec& spec, const std::vecto
       if (!cl[k] || row[*cl[k]].find_first_not_of(" \t") == std::string::npos) continue;
       lambda[k] = number(row[*cl[k]], source + ": " + at, "lambda_" + spec.K[k].name);
     }
+    if (!cu.empty()) {
+      Vec<double> u(static_cast<Eigen::Index>(cu.size()));
+      for (std::size_t j = 0; j < cu.size(); ++j) u[static_cast<Eigen::Index>(j)] = number(row[cu[j]], source + ": " + at, "u_" + spec.inputs[j]);
+      r.u.push_back(std::move(u));
+    }
     r.t.push_back(t);
     r.x.push_back(std::move(x));
     r.lambda.push_back(std::move(lambda));
     r.where.push_back(at);
   }
   return r;
+}
+
+Vec<double> candidate_input(const CandidateTrajectory& c, double t) {
+  RBHD_DEMAND(!c.u.empty() && c.u.size() == c.t.size());
+  if (!(t > c.t.front())) return c.u.front();
+  // the first row after t; the segment [t[b-1], t[b]) holds t, and at a jump written twice the later row counts
+  const auto b = static_cast<std::size_t>(std::upper_bound(c.t.begin(), c.t.end(), t) - c.t.begin());
+  if (b == c.t.size()) return c.u.back();
+  const std::size_t a = b - 1;
+  const double s = (t - c.t[a]) / (c.t[b] - c.t[a]);
+  return (1 - s) * c.u[a] + s * c.u[b];
 }
 
 CandidateTrajectory read_candidate_csv(const ModelSpec& spec, const std::string& path) {

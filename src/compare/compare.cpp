@@ -40,11 +40,11 @@ Vec<double> project_velocity(const Snapshot<double>& s, Mode I, const Vec<double
 }
 
 /// The first state moved onto mode I's manifold (a_k = 0 for its normals, A_I qd = 0): Newton steps.
-State<double> project_start(const CompareModel& m, Mode I, State<double> x) {
+State<double> project_start(const CompareModel& m, Mode I, double t, State<double> x) {
   const ConstraintSet& K = *m.K;
   const Mode N = K.alpha(I);
   for (int it = 0; it < 4 && !N.empty(); ++it) {
-    const Snapshot<double> s = m.snapshot(x);
+    const Snapshot<double> s = m.snapshot(t, x);
     Mat<double> A(static_cast<Eigen::Index>(N.size()), s.n());
     Vec<double> a(A.rows());
     Eigen::Index r = 0;
@@ -52,7 +52,7 @@ State<double> project_start(const CompareModel& m, Mode I, State<double> x) {
     const Mat<double> W = A * s.Minv * A.transpose();
     x.q -= s.Minv * A.transpose() * W.completeOrthogonalDecomposition().solve(a);
   }
-  x.qd = project_velocity(m.snapshot(x), I, x.qd);
+  x.qd = project_velocity(m.snapshot(t, x), I, x.qd);
   return x;
 }
 
@@ -86,7 +86,7 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
   r.start_mode = o.mode.value_or(rows.set[0]);
   RBHD_THROW_UNLESS(r.start_mode.subset_of(K.all()) && K.alpha_closed(r.start_mode), "not_a_mode",
                     "the mode " << K.label(r.start_mode) << " holds a tangential row without its normal");
-  const State<double> x0 = project_start(m, r.start_mode, c.x[0]);
+  const State<double> x0 = project_start(m, r.start_mode, c.t[0], c.x[0]);
   r.start_projection = std::max((x0.q - c.x[0].q).lpNorm<Eigen::Infinity>(), (x0.qd - c.x[0].qd).lpNorm<Eigen::Infinity>());
   try {
     r.reference = m.simulate(r.start_mode, x0, c.t.front(), c.t.back());
@@ -98,7 +98,7 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
   // Events, aligned.
   r.events = reference_events(r.reference);
   r.candidate_events = candidate_events(K, c, rows, o.gap_tol, r.vel_tol);
-  r.extra_events = align(r.events, r.candidate_events, c.t.back() - c.t.front());
+  r.extra_events = align(r.events, r.candidate_events, c.t, c.t.back() - c.t.front());
   for (const auto& e : r.events)
     if (!e.t_candidate) r.first_discrepancy = std::min(r.first_discrepancy.value_or(e.t_reference), e.t_reference);
   for (const auto& e : r.extra_events) r.first_discrepancy = std::min(r.first_discrepancy.value_or(e.t), e.t);
@@ -138,7 +138,7 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
   }
   for (std::size_t i = 0; i < N; ++i) {
     r.candidate_gaps.push_back(rows.gap[i]);
-    r.reference_gaps.push_back(r.reference_at_rows[i].q.size() ? m.snapshot(r.reference_at_rows[i]).gap : Vec<double>());
+    r.reference_gaps.push_back(r.reference_at_rows[i].q.size() ? m.snapshot(c.t[i], r.reference_at_rows[i]).gap : Vec<double>());
   }
 
   // Penetration, energy.
@@ -149,14 +149,20 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
   if (m.potential) {
     r.energy.available = true;
     std::vector<double> E(N);
-    for (std::size_t i = 0; i < N; ++i) E[i] = 0.5 * c.x[i].qd.dot(m.snapshot(c.x[i]).M * c.x[i].qd) + m.potential(c.x[i].q);
+    for (std::size_t i = 0; i < N; ++i) E[i] = 0.5 * c.x[i].qd.dot(m.snapshot(c.t[i], c.x[i]).M * c.x[i].qd) + m.potential(c.x[i].q);
     for (std::size_t i = 1; i < N; ++i)
       if (rows.set[i] == rows.set[i - 1] && E[i] - E[i - 1] > r.energy.max_gain) r.energy.max_gain = E[i] - E[i - 1], r.energy.t = c.t[i];
     for (const auto& e : r.candidate_events) r.energy.at_events.push_back({e.t, E[e.row] - E[e.row - 1]});
   }
 
-  // The plastic reset (9) at each candidate impact, from its own velocity just before it.
-  for (const auto& e : r.candidate_events) {
+  // The plastic reset (9) at each candidate impact, from its own velocity just before it — not at an
+  // event matched to several reference events, whose row after it is not the state right after the impact.
+  std::vector<bool> unresolved(r.candidate_events.size(), false);
+  for (const auto& e : r.events)
+    if (e.unresolved) unresolved[*e.candidate] = true;
+  for (std::size_t ci = 0; ci < r.candidate_events.size(); ++ci) {
+    const CandidateEvent& e = r.candidate_events[ci];
+    if (unresolved[ci]) continue;
     std::optional<std::size_t> impacting;
     for (auto k : (e.touched & K.normals()).minus(e.from).indices()) {
       impacting = k;
@@ -172,13 +178,13 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
     const double tau = e.t - c.t[*pre];
     Vec<double> qdd = Vec<double>::Zero(n);
     try {
-      qdd = flow(m.snapshot(xp), rows.set[*pre]).qdd;
+      qdd = flow(m.snapshot(c.t[*pre], xp), rows.set[*pre]).qdd;
     } catch (const Error&) {  // F of the candidate's set undefined there: no extrapolation
     }
     State<double> x{xp.q + xp.qd * tau + 0.5 * qdd * tau * tau, xp.qd + qdd * tau};
     try {
-      x.qd = project_velocity(m.snapshot(x), rows.set[*pre], x.qd);
-      Snapshot<double> s = m.snapshot(x);
+      x.qd = project_velocity(m.snapshot(e.t, x), rows.set[*pre], x.qd);
+      Snapshot<double> s = m.snapshot(e.t, x);
       for (std::size_t k = 0; k < K.size(); ++k) {
         const auto i = static_cast<Eigen::Index>(k);
         if (K.alpha(k) == *impacting || rows.set[*pre].contains(K.alpha(k)) || std::abs(s.gap[i]) <= o.gap_tol) s.gap[i] = 0;
@@ -204,7 +210,7 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
       for (const auto& l : row) lscale = std::max(lscale, l ? std::abs(*l) : 0.0);
     const double eps = o.tol * (1 + lscale);
     for (std::size_t i = 0; i < N; ++i) {
-      const Snapshot<double> s = m.snapshot(c.x[i]);
+      const Snapshot<double> s = m.snapshot(c.t[i], c.x[i]);
       for (std::size_t k = 0; k < K.size(); ++k) {
         const auto& l = c.lambda[i][k];
         if (!l) continue;
@@ -227,7 +233,7 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
     const std::string what = K.label(e.from) + " → " + K.label(e.to) + " (" + e.cause +
                              (e.constraint ? " of '" + K[*e.constraint].name + "'" : "") + ")";
     if (!e.t_candidate) d.push_back({e.t_reference, "at t = " + text(e.t_reference) + " the reference's event " + what + " is missing in the candidate"});
-    else if (std::abs(*e.t_candidate - e.t_reference) > o.tol * (1 + std::abs(e.t_reference)))
+    else if (!e.unresolved && std::abs(*e.t_candidate - e.t_reference) > o.tol * (1 + std::abs(e.t_reference)))
       d.push_back({std::min(e.t_reference, *e.t_candidate), "the event " + what + " at t = " + text(e.t_reference) + " is " +
                                                                 text(std::abs(*e.t_candidate - e.t_reference)) +
                                                                 (*e.t_candidate > e.t_reference ? " late" : " early") + " in the candidate"});

@@ -8,7 +8,7 @@
 namespace rbhd::compare_detail {
 
 DenseReference::DenseReference(const Simulation<double>& run, Mode start_mode, const State<double>& start, double t0,
-                               const std::function<Snapshot<double>(const State<double>&)>& snapshot) {
+                               const std::function<Snapshot<double>(double, const State<double>&)>& snapshot) {
   const std::size_t arcs = run.events.size() + 1;
   arcs_.resize(arcs);
   std::vector<Mode> mode(arcs, start_mode);
@@ -44,7 +44,7 @@ DenseReference::DenseReference(const Simulation<double>& run, Mode start_mode, c
     auto& k = arcs_[j];
     for (std::size_t i = 0; i < k.size(); ++i) {
       try {
-        k[i].qdd = flow(snapshot(k[i].x), mode[j], slip[j]).qdd;
+        k[i].qdd = flow(snapshot(k[i].t, k[i].x), mode[j], slip[j]).qdd;
       } catch (const Error&) {  // a knot F_I cannot evaluate (rounding at a corner): the chord's slope
         k[i].qdd = Vec<double>();
       }

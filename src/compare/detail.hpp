@@ -13,7 +13,7 @@ namespace rbhd::compare_detail {
 class DenseReference {
  public:
   DenseReference(const Simulation<double>& run, Mode start_mode, const State<double>& start, double t0,
-                 const std::function<Snapshot<double>(const State<double>&)>& snapshot);
+                 const std::function<Snapshot<double>(double, const State<double>&)>& snapshot);
   /// The reference states at t, one per arc whose span holds t (two at an event instant, in order:
   /// before, after); empty outside the execution.
   std::vector<State<double>> at(double t) const;
@@ -43,8 +43,12 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
 /// last; the candidate's events at one instant are merged the same way).
 std::vector<MatchedEvent> reference_events(const Simulation<double>& run);
 
-/// Aligns the two event lists in order (a match needs equal from and to; each costs |dt| / span, each
-/// unmatched event 1, the least total is taken); fills t_candidate and returns the unmatched candidate events.
-std::vector<CandidateEvent> align(std::vector<MatchedEvent>& reference, const std::vector<CandidateEvent>& candidate, double span);
+/// Aligns the two event lists in order, the least total cost taken: a match needs equal from and to
+/// and costs |dt| / span; a run of consecutive reference events, all between the rows around one
+/// candidate event (from its row before, or its t if earlier, to its row), matches that event when the
+/// run goes from its from to its to, at the same cost per reference event, marked unresolved; each
+/// unmatched event costs 1. `t` are the candidate's row times. Fills t_candidate and candidate, returns the unmatched candidate events.
+std::vector<CandidateEvent> align(std::vector<MatchedEvent>& reference, const std::vector<CandidateEvent>& candidate,
+                                  const std::vector<double>& t, double span);
 
 }  // namespace rbhd::compare_detail

@@ -25,7 +25,7 @@ Rows contact_rows(const CompareModel& m, const CandidateTrajectory& c, double ga
   for (std::size_t i = 0; i < c.size(); ++i) {
     Snapshot<double> s;
     try {
-      s = m.snapshot(c.x[i]);
+      s = m.snapshot(c.t[i], c.x[i]);
     } catch (const Error& e) {
       throw Error(e.code(), c.source + ": " + c.where[i] + ": " + e.what());
     }
@@ -62,7 +62,7 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
       for (auto n : K.normals().minus(to).indices()) {
         const double va = idx(r.vel[k - 1], n), vb = idx(r.vel[k], n), ga = idx(r.gap[k - 1], n);
         if (va < -vel_tol && vb > vel_tol && ga + va * (c.t[k] - c.t[k - 1]) <= gap_tol) {
-          events.push_back({c.t[k - 1] + std::max(0.0, ga) / -va, k, from, to, true, to.with(n)});
+          events.push_back({c.t[k - 1] + std::max(0.0, ga) / -va, k, c.t[k - 1], from, to, true, to.with(n)});
           previous = k;
           break;
         }
@@ -94,7 +94,7 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
     }
     const double te = t.value_or(c.t[k]);
     if (!events.empty() && events.back().t == te && !events.back().bounce) events.back().to = to, events.back().touched = events.back().touched | to;  // a chain
-    else events.push_back({te, k, from, to, false, to});
+    else events.push_back({te, k, c.t[k - 1], from, to, false, to});
     previous = k;
   }
   return events;
@@ -107,47 +107,66 @@ std::vector<MatchedEvent> reference_events(const Simulation<double>& run) {
       r.back().to = e.to;  // a chain at the same instant
       continue;
     }
-    r.push_back({e.t, std::nullopt, e.from, e.to, to_string(e.cause), e.constraint});
+    r.push_back({e.t, std::nullopt, e.from, e.to, to_string(e.cause), e.constraint, std::nullopt, false});
   }
   return r;  // an impact and a liftoff at one instant (a touch) is an event from a mode to itself
 }
 
-std::vector<CandidateEvent> align(std::vector<MatchedEvent>& ref, const std::vector<CandidateEvent>& cand, double span) {
+std::vector<CandidateEvent> align(std::vector<MatchedEvent>& ref, const std::vector<CandidateEvent>& cand, const std::vector<double>& t,
+                                  double span) {
   const std::size_t m = ref.size(), n = cand.size();
   const double scale = span > 0 ? span : 1;
   std::vector<CandidateEvent> extra;
   if (m * n > 4'000'000) {  // too many for the table: match greedily in order
     std::size_t j = 0;
-    for (auto& e : ref) {
+    for (std::size_t i = 0; i < m; ++i) {
+      auto& e = ref[i];
       std::size_t k = j;
       while (k < n && !(cand[k].from == e.from && cand[k].to == e.to)) ++k;
       if (k == n) continue;
       for (; j < k; ++j) extra.push_back(cand[j]);
-      e.t_candidate = cand[k].t, j = k + 1;
+      e.t_candidate = cand[k].t, e.candidate = k, j = k + 1;
     }
     for (; j < n; ++j) extra.push_back(cand[j]);
     return extra;
   }
-  // cost[i][j]: the least cost of aligning ref[i..] with cand[j..].
+  // The rows around candidate event j: the reference events between them are one change to the candidate.
+  const auto window = [&](std::size_t j) {
+    const CandidateEvent& c = cand[j];
+    return std::pair{std::min(c.t, t[c.row - 1]), std::max(c.t, t[c.row])};
+  };
+  // cost(i, j): the least cost of aligning ref[i..] with cand[j..]; take(i, j): its first step — 0: ref[i]
+  // unmatched, −1: cand[j] unmatched, L ≥ 1: ref[i..i+L) matched to cand[j].
   std::vector<double> cost((m + 1) * (n + 1), 0);
-  const auto at = [&](std::size_t i, std::size_t j) -> double& { return cost[i * (n + 1) + j]; };
+  std::vector<std::ptrdiff_t> take((m + 1) * (n + 1), 0);
+  const auto at = [&](std::size_t i, std::size_t j) { return i * (n + 1) + j; };
   for (std::size_t i = m + 1; i-- > 0;) {
     for (std::size_t j = n + 1; j-- > 0;) {
       if (i == m && j == n) continue;
       double best = std::numeric_limits<double>::infinity();
-      if (i < m) best = std::min(best, 1 + at(i + 1, j));
-      if (j < n) best = std::min(best, 1 + at(i, j + 1));
-      if (i < m && j < n && ref[i].from == cand[j].from && ref[i].to == cand[j].to)
-        best = std::min(best, std::abs(cand[j].t - ref[i].t_reference) / scale + at(i + 1, j + 1));
-      at(i, j) = best;
+      std::ptrdiff_t step = 0;  // on a tie: a match, then ref[i] unmatched, then cand[j]
+      if (i < m && j < n && ref[i].from == cand[j].from) {
+        const auto [lo, hi] = window(j);
+        double dts = 0;
+        for (std::size_t L = 1; i + L <= m; ++L) {
+          const MatchedEvent& last = ref[i + L - 1];
+          if (L > 1 && !(last.t_reference >= lo && last.t_reference <= hi && ref[i].t_reference >= lo)) break;
+          dts += std::abs(cand[j].t - last.t_reference) / scale;
+          if (last.to == cand[j].to && dts + cost[at(i + L, j + 1)] < best) best = dts + cost[at(i + L, j + 1)], step = static_cast<std::ptrdiff_t>(L);
+        }
+      }
+      if (i < m && 1 + cost[at(i + 1, j)] < best) best = 1 + cost[at(i + 1, j)], step = 0;
+      if (j < n && 1 + cost[at(i, j + 1)] < best) best = 1 + cost[at(i, j + 1)], step = -1;
+      cost[at(i, j)] = best, take[at(i, j)] = step;
     }
   }
   std::size_t i = 0, j = 0;
   while (i < m || j < n) {
-    if (i < m && j < n && ref[i].from == cand[j].from && ref[i].to == cand[j].to &&
-        at(i, j) == std::abs(cand[j].t - ref[i].t_reference) / scale + at(i + 1, j + 1)) {
-      ref[i++].t_candidate = cand[j++].t;
-    } else if (i < m && at(i, j) == 1 + at(i + 1, j)) {
+    const std::ptrdiff_t step = take[at(i, j)];
+    if (step > 0) {
+      for (std::ptrdiff_t l = 0; l < step; ++l, ++i) ref[i].t_candidate = cand[j].t, ref[i].candidate = j, ref[i].unresolved = step > 1;
+      ++j;
+    } else if (step == 0) {
       ++i;
     } else {
       extra.push_back(cand[j++]);

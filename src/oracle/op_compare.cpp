@@ -63,12 +63,12 @@ CandidateTrajectory candidate(const ModelSpec& spec, const json& r) {
 
 double number_or(const JsonRequest& r, const char* key, double otherwise) { return r.has(key) ? r.scalar<double>(key) : otherwise; }
 
-json answer(const Comparison& a, const ModelSpec& spec, const CompareOptions& o, const CandidateTrajectory* trajectory) {
+json answer(const Comparison& a, const ModelSpec& spec, const CompareOptions& o, bool trajectory_input, const CandidateTrajectory* trajectory) {
   const ConstraintSet& K = spec.K;
   json events = json::array(), extra = json::array(), resets = json::array(), forces = json::array();
   for (const auto& e : a.events) {
     json x{{"t_reference", e.t_reference}, {"from", mode_json(K, e.from)}, {"to", mode_json(K, e.to)}, {"cause", e.cause},
-           {"missing", !e.t_candidate.has_value()}, {"t_candidate", nullptr}, {"dt", nullptr},
+           {"missing", !e.t_candidate.has_value()}, {"unresolved", e.unresolved}, {"t_candidate", nullptr}, {"dt", nullptr},
            {"constraint", e.constraint ? json(K[*e.constraint].name) : json()}};
     if (e.t_candidate) x["t_candidate"] = *e.t_candidate, x["dt"] = *e.t_candidate - e.t_reference;
     events.push_back(std::move(x));
@@ -103,7 +103,8 @@ json answer(const Comparison& a, const ModelSpec& spec, const CompareOptions& o,
            {"reset_violations", resets},
            {"force_violations", forces},
            {"start", {{"mode", mode_json(K, a.start_mode)}, {"projection", a.start_projection}}},
-           {"reference", {{"status", to_string(a.reference.status)}, {"t", a.reference.t}, {"events", a.reference.events.size()}}},
+           {"reference", {{"status", to_string(a.reference.status)}, {"t", a.reference.t}, {"events", a.reference.events.size()},
+                          {"input", trajectory_input ? "candidate" : "constant"}}},
            {"tolerances", {{"gap_tol", o.gap_tol}, {"vel_tol", a.vel_tol}, {"tol", o.tol}}}};
   if (trajectory) {
     json rows = json::array();
@@ -157,25 +158,30 @@ template <class S> void compare_op(Context& c, const JsonRequest& r, AnswerWrite
     o.vel_tol = number_or(r, "vel_tol", o.vel_tol);
     o.tol = number_or(r, "tol", o.tol);
     RBHD_THROW_UNLESS(o.gap_tol >= 0 && o.vel_tol >= 0 && o.tol > 0, "usage", "compare: gap_tol and vel_tol must be ≥ 0, tol > 0");
-    const Input<double> in = c.input<double>(r);
+    // The input u(t): the candidate's own (its u_ columns), else the request's constant u.
+    RBHD_THROW_UNLESS(cand.u.empty() || !r.has("u"), "usage",
+                      "compare: the candidate gives its input per row (u_ columns); \"u\" (--u) is not used with it");
+    const Vec<double> u0 = c.input<double>(r).u;
+    const std::shared_ptr<const CandidateTrajectory> given =
+        cand.u.empty() ? nullptr : std::make_shared<const CandidateTrajectory>(cand);
+    const InputFunction<double> u_of = [u0, given](const double& t) { return given ? candidate_input(*given, t) : u0; };
     bool conservative = c.spec.p() == 0;
     for (const auto& f : c.spec.forces) conservative = conservative && (f.text().empty() || f.text() == "0");
     c.with_model<double>([&](const auto& model) {
       CompareModel m;
       m.K = &c.spec.K;
       m.coordinates = c.spec.coordinates;
-      m.snapshot = [&model, in](const State<double>& x) { return snapshot(model, x, in); };
+      m.snapshot = [&model, u_of](double t, const State<double>& x) { return snapshot(model, x, Input<double>{t, u_of(t)}); };
       if (conservative) {
         auto e = std::make_shared<ExpressionModel<double>>(c.spec);
         m.potential = [e](const Vec<double>& q) { return e->potential(q); };
       }
-      const Vec<double> u = in.u;
-      m.simulate = [&model, u](Mode I, const State<double>& x0, double t0, double until) {
+      m.simulate = [&model, u_of](Mode I, const State<double>& x0, double t0, double until) {
         SimulationOptions<double> so;
         so.zeno = ZenoPolicy::continue_past;
-        return simulate(model, I, x0, InputFunction<double>([u](const double&) { return u; }), until, so, t0);
+        return simulate(model, I, x0, u_of, until, so, t0);
       };
-      write_tree(answer(compare(m, cand, o), c.spec, o, r.flag("trajectory", false) ? &cand : nullptr), w);
+      write_tree(answer(compare(m, cand, o), c.spec, o, !cand.u.empty(), r.flag("trajectory", false) ? &cand : nullptr), w);
     });
   }
 }

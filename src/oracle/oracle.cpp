@@ -58,7 +58,7 @@ std::string_view fields_of(std::string_view op) {
       {"reset", "from to q qd slip explain u t"},
       {"guard", "mode q qd u t max_trend_order explain"},
       {"simulate", "mode q qd u t until tol max_step output_step samples max_events trajectory drift zeno_width zeno"},
-      {"compare", "csv rows columns mode u t gap_tol vel_tol tol trajectory"}};
+      {"compare", "csv rows columns mode u gap_tol vel_tol tol trajectory"}};
   for (const auto& [name, list] : fields)
     if (name == op) return list;
   throw Error("unknown_op", "unknown op '" + std::string(op) +

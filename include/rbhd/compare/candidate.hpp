@@ -2,9 +2,10 @@
 // rows (t, q, qd) in the coordinates of a model, with optional contact forces λ per constraint.
 //
 // Read from CSV (RFC 4180: a quoted field may hold commas, quotes as "" and line breaks) with a header
-// naming the columns t, q_<coordinate>…, qd_<coordinate>… and optionally lambda_<constraint>…; any
-// other column is ignored, so `rbhd simulate --csv` output is a candidate. Rows are in non-decreasing
-// t (two rows at one t are a jump: the state before and after an event).
+// naming the columns t, q_<coordinate>…, qd_<coordinate>… and optionally lambda_<constraint>… and
+// u_<input>… (the input the candidate ran with, per row: every input of the model or none); any other
+// column is ignored, so `rbhd simulate --csv` output is a candidate. Rows are in non-decreasing t (two
+// rows at one t are a jump: the state before and after an event).
 #pragma once
 
 #include "rbhd/io/model_file.hpp"
@@ -24,6 +25,8 @@ struct CandidateTrajectory {
   /// Per row, per constraint of K: the candidate's λ_k, absent when there is no column or the cell is empty.
   std::vector<std::vector<std::optional<double>>> lambda;
   bool has_lambda = false;            ///< some lambda_ column was given
+  /// Per row: the candidate's input u (the u_<input> columns); empty when it gives none.
+  std::vector<Vec<double>> u;
   std::vector<std::string> where;     ///< per row: "row 3 (line 4)", for messages
   std::size_t size() const { return t.size(); }
 };
@@ -33,11 +36,16 @@ struct CandidateTrajectory {
 std::vector<std::vector<std::string>> read_csv_records(std::istream& in, const std::string& source, std::vector<std::size_t>* lines = nullptr);
 
 /// The candidate from a header and its rows of cells (text). Errors name the row and the column:
-/// dimension_mismatch (a missing t/q_/qd_ column, a row of the wrong length, fewer than two rows),
+/// dimension_mismatch (a missing t/q_/qd_ column, a row of the wrong length, fewer than two rows, some
+/// but not all u_ columns, a u_ column that names no input of the model),
 /// not_a_number (a cell that is not a finite number), parse_error (t decreasing).
 CandidateTrajectory candidate_from_cells(const ModelSpec& spec, const std::vector<std::string>& header,
                                          const std::vector<std::vector<std::string>>& rows, const std::string& source,
                                          const std::vector<std::string>& where);
+
+/// The candidate's input at time t: piecewise linear between its rows, constant before the first and
+/// after the last; at a t written twice (a jump) the later row's. Requires !c.u.empty().
+Vec<double> candidate_input(const CandidateTrajectory& c, double t);
 
 /// The candidate from a CSV file (read_csv_records, then candidate_from_cells).
 CandidateTrajectory read_candidate_csv(const ModelSpec& spec, const std::string& path);

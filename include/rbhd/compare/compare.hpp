@@ -27,13 +27,15 @@ struct CompareOptions {
   double tol = 1e-9;         ///< agreement: |dt| ≤ tol (1 + |t|), state errors ≤ tol (1 + scale), resets ≤ tol (1 + |qd⁻|)
 };
 
-/// What compare needs of a model, in double, at the request's input u.
+/// What compare needs of a model, in double, at the input u(t) of the request (constant) or of the
+/// candidate (its u_ columns, rbhd/compare/candidate.hpp candidate_input).
 struct CompareModel {
   const ConstraintSet* K = nullptr;
   std::vector<std::string> coordinates;
-  std::function<Snapshot<double>(const State<double>&)> snapshot;
+  std::function<Snapshot<double>(double t, const State<double>&)> snapshot;
   /// V(q) when the energy ½ qdᵀ M qd + V is conserved by the flow (no inputs or forces); else empty.
   std::function<double(const Vec<double>&)> potential;
+  /// The reference execution from (t0, x0) in mode I to until, under the same u(t).
   std::function<Simulation<double>(Mode, const State<double>&, double t0, double until)> simulate;
 };
 
@@ -45,11 +47,17 @@ struct MatchedEvent {
   Mode from, to;
   std::string cause;                  ///< the reference's first cause (impact, liftoff, …)
   std::optional<std::size_t> constraint;
+  std::optional<std::size_t> candidate;  ///< the matched event's index in Comparison::candidate_events
+  /// Matched together with the reference events next to it to one candidate event, all of them between
+  /// the two candidate rows around that event: the candidate's rows cannot separate them (impacts that
+  /// accumulate faster than its sampling), so its t is not their time and dt is not checked.
+  bool unresolved = false;
 };
 
 struct CandidateEvent {
   double t = 0;
   std::size_t row = 0;  ///< the first row after the event (of a chain at one instant, its first step)
+  double t_row_before = 0;  ///< the time of the row before `row`: between the two the candidate is not seen
   Mode from, to;
   bool bounce = false;  ///< an impact that left the contact set unchanged
   Mode touched;         ///< every constraint that joined at this instant (a bounce's normal too)
