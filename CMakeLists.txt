@@ -133,14 +133,14 @@ if(mujoco_version MATCHES "mjVERSION_HEADER 22[0-9]")
   target_compile_options(rbhd_mujoco PRIVATE ${RBHD_WARNINGS})
 endif()
 
-# libsiconos-kernel-dev + libsiconos-numerics-dev 4.4: the polyhedral frictionless scenes in Siconos,
+# libsiconos-kernel-dev + libsiconos-numerics-dev 4.4: the scenes of constant mass and force in Siconos,
 # event-driven (LsodarOSI) and time-stepping (MoreauJeanOSI).
 find_path(RBHD_SICONOS_INCLUDE siconos/kernel/SiconosKernel.hpp)
 find_library(RBHD_SICONOS_KERNEL siconos_kernel)
 find_library(RBHD_SICONOS_NUMERICS siconos_numerics)
 if(RBHD_SICONOS_INCLUDE AND RBHD_SICONOS_KERNEL AND RBHD_SICONOS_NUMERICS)
   # ./build/rbhd_siconos DIR/ball_drop.json --method event|moreau --h 1e-3 > ball.csv
-  add_executable(rbhd_siconos bench/peers/siconos_driver.cpp bench/peers/linear_scene.cpp)
+  add_executable(rbhd_siconos bench/peers/siconos_driver.cpp bench/peers/scene.cpp)
   # Siconos 4.4's Boost.uBLAS storage calls std::allocator::construct, removed in C++20: its TU is C++17.
   set_source_files_properties(bench/peers/siconos_driver.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
   target_include_directories(rbhd_siconos SYSTEM PRIVATE ${RBHD_SICONOS_INCLUDE}/siconos ${RBHD_SICONOS_INCLUDE}/siconos/kernel
