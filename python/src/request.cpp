@@ -40,9 +40,11 @@ json from_float(double x, std::string_view field) {
   return json(x);
 }
 
+/// A list, its items named by index in messages: rows[3][6].
 json from_sequence(py::handle v, std::string_view field) {
   json a = json::array();
-  for (py::handle item : v) a.push_back(to_json(item, field));
+  std::size_t i = 0;
+  for (py::handle item : v) a.push_back(to_json(item, std::string(field) + "[" + std::to_string(i++) + "]"));
   return a;
 }
 

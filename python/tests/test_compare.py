@@ -46,4 +46,4 @@ def test_the_candidates_own_input_drives_the_reference():
     rows[3][6] = float("nan")
     with pytest.raises(rbhd.Error) as e:
         m.compare(rows, columns=columns)
-    assert e.value.code == "not_a_number" and "rows[3], column 'u_uy'" in str(e.value)
+    assert e.value.code == "not_a_number" and "rows[3][6]" in str(e.value)  # the module reads the numbers: row 3, column 6
