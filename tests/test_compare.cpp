@@ -50,7 +50,9 @@ TEST(Compare, OwnCsvAgreesAtRoundingLevel) {
                            OwnCase{"bar.json", R"({"mode":[],"q":[0,1,0.3],"qd":[0,0,0],"until":1})"},
                            OwnCase{"chapter.json", R"({"mode":[],"q":[0,0],"qd":[0.5,-2],"u":[0,1],"until":5})"},
                            OwnCase{"disk.json", R"({"mode":["floor"],"q":[0,0.5,0],"qd":[3,0,0],"until":1})"},
-                           OwnCase{"pendulum_wall.json", R"({"mode":[],"q":[-0.8],"qd":[0],"until":2})"}}) {
+                           OwnCase{"pendulum_wall.json", R"({"mode":[],"q":[-0.8],"qd":[0],"until":2})"},
+                           // each row of the pyramid sticks on its own; the row before the first jump already reads stuck
+                           OwnCase{"block_3d.json", R"({"mode":["floor"],"q":[0,0,0],"qd":[2,0,-1],"until":1})"}}) {
     SCOPED_TRACE(c.model);
     Oracle o(load_model(model_path(c.model)));
     json req = json::parse(c.request);

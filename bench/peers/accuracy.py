@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
-"""The README table "accuracy against time": scenarios of the reference suite run in MuJoCo (rbhd_mujoco)
-at several settings and in rbhd (double), each compared with `rbhd compare`.
+"""The README table "accuracy against time": scenarios of the reference suite run in Siconos (rbhd_siconos)
+and MuJoCo (rbhd_mujoco) at several settings and in rbhd (double), each compared with `rbhd compare`.
 
     python3 bench/peers/accuracy.py ./build [SCENARIO...]
 
 For each scenario and setting: wall time of the run, events matched / missing / extra, the largest
-|dt| of a matched event, the largest penetration, and the largest relative state error up to the first
-missing or extra event. rbhd's own row is `rbhd simulate` (double, default tolerance) written as CSV.
+|dt| of a matched event (events matched unresolved — several reference events between two candidate
+rows — are counted as matched, marked "(k unresolved)", and left out of |dt|), the largest
+penetration, and the largest relative state error up to the first missing or extra event. rbhd's own
+row is `rbhd simulate` (double, default tolerance) written as CSV. A setting a peer cannot run (a scene
+it cannot express, friction in Siconos's event-driven scheme) has no row.
 """
 import json
 import os
@@ -20,7 +23,8 @@ RBHD = os.path.join(BUILD, "rbhd")
 MUJOCO = os.path.join(BUILD, "rbhd_mujoco")
 SICONOS = os.path.join(BUILD, "rbhd_siconos")
 SCENES = sys.argv[2:] or ["ball_drop", "ball_throw", "chapter_chain", "chapter_gravity", "bar_drop_flat", "bar_drop_tilted",
-                          "disk_slide_to_roll", "box_tumble", "rocking_block_zeno", "pendulum_wall"]
+                          "disk_slide_to_roll", "incline_slides", "incline_slide_to_stick", "box_tumble", "rocking_block_zeno",
+                          "block_slide_3d", "ball_corner_3d", "pendulum_wall"]
 SETTINGS = [("Siconos event-driven h 1e-3", "siconos", ["--method", "event", "--h", "0.001"]),
             ("Siconos Moreau-Jean h 1e-3", "siconos", ["--method", "moreau", "--h", "0.001"]),
             ("Siconos Moreau-Jean h 1e-4", "siconos", ["--method", "moreau", "--h", "0.0001"]),
@@ -30,9 +34,13 @@ SETTINGS = [("Siconos event-driven h 1e-3", "siconos", ["--method", "event", "--
 SETTINGS = [(s[0], s[1], s[2]) if len(s) == 3 else (s[0], "mujoco", s[1]) for s in SETTINGS]
 
 
-def compare(model, csv, u, gap_tol, vel_tol=0):
+def params(s):
+    return [x for k, v in s["params"].items() for x in ("--param", f"{k}={v}")]
+
+
+def compare(model, csv, s, gap_tol, vel_tol=0):
     p = subprocess.run([RBHD, "compare", model, csv, "--json", "--gap-tol", str(gap_tol)] + (["--vel-tol", str(vel_tol)] if vel_tol else []) +
-                       (["--u", ",".join(u)] if u else []), capture_output=True, text=True)
+                       (["--u", ",".join(s["u"])] if s["u"] else []) + params(s), capture_output=True, text=True)
     a = json.loads(p.stdout)
     if not a.get("ok"):
         return None, a["error"]["message"]
@@ -44,8 +52,10 @@ def row(name, setting, seconds, a, err):
         return f"| {name} | {setting} | {seconds:.3f} | error: {err[:60]} | | | | |"
     ev = a["events"]
     matched = [e for e in ev if not e["missing"]]
-    dt = max((abs(e["dt"]) for e in matched), default=0)
-    return (f"| {name} | {setting} | {seconds:.3f} | {len(matched)}/{len(ev)} | {len(ev) - len(matched)} | {len(a['extra_events'])} | "
+    unresolved = sum(1 for e in matched if e["unresolved"])
+    dt = max((abs(e["dt"]) for e in matched if not e["unresolved"]), default=0)
+    note = f" ({unresolved} unresolved)" if unresolved else ""
+    return (f"| {name} | {setting} | {seconds:.3f} | {len(matched)}/{len(ev)}{note} | {len(ev) - len(matched)} | {len(a['extra_events'])} | "
             f"{dt:.2e} | {a['max_penetration']['depth']:.1e} | {a['max_state_error']['before_first_difference']['relative']:.1e} |")
 
 
@@ -64,11 +74,10 @@ def main():
                "--until", s["until"], "--csv", csv, "--zeno", "continue"]
         if s["u"]:
             cmd += ["--u", ",".join(s["u"])]
-        for k, v in s["params"].items():
-            cmd += ["--param", f"{k}={v}"]
+        cmd += params(s)
         t0 = time.perf_counter()
         subprocess.run(cmd, capture_output=True)
-        a, err = compare(model, csv, s["u"], 1e-6)
+        a, err = compare(model, csv, s, 1e-6)
         print(row(name, "rbhd double", time.perf_counter() - t0, a, err))
         for setting, peer, args in SETTINGS:
             csv = os.path.join(out, name + "_" + peer + ".csv")
@@ -79,7 +88,7 @@ def main():
             if p.returncode != 0:
                 continue  # a scene this peer cannot express
             # soft contacts (MuJoCo) rest in a penetration and settle slowly: their tolerances are wider
-            a, err = compare(model, csv, s["u"], 2e-3 if peer == "mujoco" else 1e-6, 1e-2 if peer == "mujoco" else 1e-6)
+            a, err = compare(model, csv, s, 2e-3 if peer == "mujoco" else 1e-6, 1e-2 if peer == "mujoco" else 1e-6)
             print(row(name, setting, seconds, a, err))
         sys.stdout.flush()
 

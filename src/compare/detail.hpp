@@ -44,8 +44,8 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
 std::vector<MatchedEvent> reference_events(const Simulation<double>& run);
 
 /// Aligns the two event lists in order, the least total cost taken: a match needs equal from and to
-/// and costs |dt| / span; a run of consecutive reference events, all between the rows around one
-/// candidate event (from its row before, or its t if earlier, to its row), matches that event when the
+/// and costs |dt| / span; a run of consecutive reference events, all between the two rows around one
+/// candidate event (its row before and its row), matches that event when the
 /// run goes from its from to its to, at the same cost per reference event, marked unresolved; each
 /// unmatched event costs 1. `t` are the candidate's row times. Fills t_candidate and candidate, returns the unmatched candidate events.
 std::vector<CandidateEvent> align(std::vector<MatchedEvent>& reference, const std::vector<CandidateEvent>& candidate,

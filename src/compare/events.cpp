@@ -73,8 +73,10 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
     // else a joining normal's gap reaching 0, a joining tangential's velocity reaching 0, or a
     // leaving constraint's velocity extrapolated back to 0 from the rows after it.
     std::optional<double> t;
+    // (Not the jump right after the previous event's row when it leaves the set unchanged: that is the
+    // previous event's own, read early — its row before the jump already showed the new set.)
     for (std::size_t i = previous + 1; i <= k && !t; ++i)
-      if (c.t[i] == c.t[i - 1]) t = c.t[i];
+      if (c.t[i] == c.t[i - 1] && !(previous > 0 && i == previous + 1 && r.set[i] == r.set[previous])) t = c.t[i];
     const Mode joined = to.minus(from), left = from.minus(to);
     for (auto j : (joined & K.normals()).indices()) {
       if (t) break;
@@ -131,10 +133,7 @@ std::vector<CandidateEvent> align(std::vector<MatchedEvent>& ref, const std::vec
     return extra;
   }
   // The rows around candidate event j: the reference events between them are one change to the candidate.
-  const auto window = [&](std::size_t j) {
-    const CandidateEvent& c = cand[j];
-    return std::pair{std::min(c.t, t[c.row - 1]), std::max(c.t, t[c.row])};
-  };
+  const auto window = [&](std::size_t j) { return std::pair{t[cand[j].row - 1], t[cand[j].row]}; };
   // cost(i, j): the least cost of aligning ref[i..] with cand[j..]; take(i, j): its first step — 0: ref[i]
   // unmatched, −1: cand[j] unmatched, L ≥ 1: ref[i..i+L) matched to cand[j].
   std::vector<double> cost((m + 1) * (n + 1), 0);
