@@ -192,3 +192,7 @@ if(TARGET rbhd_mujoco)
   add_test(NAME peer_mujoco_ball COMMAND ${CMAKE_COMMAND} -DRBHD=$<TARGET_FILE:rbhd_cli> -DMUJOCO=$<TARGET_FILE:rbhd_mujoco>
            -DDIR=${CMAKE_CURRENT_BINARY_DIR}/peer_mujoco -P ${CMAKE_CURRENT_SOURCE_DIR}/peers/mujoco_ball.cmake)
 endif()
+if(TARGET rbhd_siconos)
+  add_test(NAME peer_siconos_friction COMMAND ${CMAKE_COMMAND} -DRBHD=$<TARGET_FILE:rbhd_cli> -DSICONOS=$<TARGET_FILE:rbhd_siconos>
+           -DDIR=${CMAKE_CURRENT_BINARY_DIR}/peer_siconos -P ${CMAKE_CURRENT_SOURCE_DIR}/peers/siconos_friction.cmake)
+endif()
