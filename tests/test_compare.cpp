@@ -98,6 +98,26 @@ TEST(Compare, ImpactsCloserThanTheRowsAreOneUnresolvedEvent) {
   EXPECT_TRUE(a["reset_violations"].empty()) << a["reset_violations"].dump();
 }
 
+// A stick-to-slip starts slipping from zero velocity: the candidate's rows read it only once the slip
+// exceeds vel_tol. On the cube 0.002 before the next impact, the default vel_tol (gap_tol over the median
+// row spacing, 1.2e-3 here) does not see it — one candidate event for two — and vel_tol 1e-6 does.
+TEST(Compare, AStickToSlipIsSeenWhenItsSlipExceedsVelTol) {
+  Oracle o(load_model(model_path("cube_edge_3d.json")));
+  const json req = json::parse(R"({"mode":[],"q":[0,0.5,0,0.7],"qd":[1,0,0.5,0],"until":0.6})");
+  const std::string path = own_csv(o, req, "cube_edge_3d");
+  json a = compare_csv(o, path, json{{"vel_tol", 1e-6}});
+  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+  EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
+  ASSERT_EQ(a["events"].size(), 5u);
+  EXPECT_EQ(a["events"][1]["cause"], "stick_to_slip");
+  EXPECT_FALSE(a["events"][1]["missing"].get<bool>());
+  a = compare_csv(o, path);
+  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+  EXPECT_GT(a["tolerances"]["vel_tol"].get<double>(), 1e-4);
+  EXPECT_TRUE(a["events"][1]["missing"].get<bool>()) << a["events"].dump();
+  ASSERT_EQ(a["extra_events"].size(), 1u) << a["extra_events"].dump();
+}
+
 // The box's modes are written "BL,BLt": the CSV's mode field is quoted (RFC 4180) and reads back.
 TEST(Compare, OwnCsvWithCommasInTheModeReadsBack) {
   Oracle o(load_model(model_path("box.json")));

@@ -24,7 +24,7 @@ MUJOCO = os.path.join(BUILD, "rbhd_mujoco")
 SICONOS = os.path.join(BUILD, "rbhd_siconos")
 SCENES = sys.argv[2:] or ["ball_drop", "ball_throw", "chapter_chain", "chapter_gravity", "bar_drop_flat", "bar_drop_tilted",
                           "disk_slide_to_roll", "incline_slides", "incline_slide_to_stick", "box_tumble", "rocking_block_zeno",
-                          "block_slide_3d", "ball_corner_3d", "pendulum_wall"]
+                          "vgroove_simultaneous", "block_slide_3d", "ball_corner_3d", "cube_edge_3d", "pendulum_wall"]
 SETTINGS = [("Siconos event-driven h 1e-3", "siconos", ["--method", "event", "--h", "0.001"]),
             ("Siconos Moreau-Jean h 1e-3", "siconos", ["--method", "moreau", "--h", "0.001"]),
             ("Siconos Moreau-Jean h 1e-4", "siconos", ["--method", "moreau", "--h", "0.0001"]),
@@ -77,7 +77,7 @@ def main():
         cmd += params(s)
         t0 = time.perf_counter()
         subprocess.run(cmd, capture_output=True)
-        a, err = compare(model, csv, s, 1e-6)
+        a, err = compare(model, csv, s, 1e-6, 1e-6)
         print(row(name, "rbhd double", time.perf_counter() - t0, a, err))
         for setting, peer, args in SETTINGS:
             csv = os.path.join(out, name + "_" + peer + ".csv")
