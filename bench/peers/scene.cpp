@@ -46,6 +46,7 @@ Scene read_scene(const std::string& scenario_path) {
   Scene r;
   r.model = spec.name;
   r.coordinates = spec.coordinates;
+  for (std::size_t k = 0; k < spec.K.size(); ++k) r.constraints.push_back(spec.K[k].name);
   r.until = rbhd::parse_scalar<double>(s["until"].get<std::string>());
   r.q0 = strings(s["q"]);
   r.v0 = strings(s["qd"]);

@@ -22,6 +22,7 @@ struct Contact {
 struct Scene {
   std::string model;                   ///< the model's name
   std::vector<std::string> coordinates;
+  std::vector<std::string> constraints;  ///< the names of K, in order
   std::vector<std::vector<double>> M;  ///< constant mass matrix
   std::vector<double> f;               ///< constant generalized force Y − N (inputs and potential included)
   std::vector<Contact> contacts;

@@ -16,7 +16,9 @@
 // with LsodarOSI, an impact LCP and an acceleration LCP, a row at each time step h and after each event.
 // Time-stepping: TimeStepping with MoreauJeanOSI(θ) and, at the velocity level, an LCP without friction
 // or a FrictionContact of dimension 2 (Lemke) or 3 (NSGS, tolerance 1e-12) with it; Newton iterations
-// on the nonlinear relations (SICONOS_TS_NONLINEAR).
+// on the nonlinear relations (SICONOS_TS_NONLINEAR). Its rows carry lambda_<constraint> columns: the
+// step's percussion over h (Siconos's λ(1)/h, the mean contact force over the step, per row of A) —
+// not the first row, which has no step before it.
 #include "scene.hpp"
 
 #include <SiconosKernel.hpp>
@@ -38,11 +40,21 @@ namespace {
 
 double last_t = 0;  ///< the time of the last row written
 
-void row(double t, const SiconosVector& q, const SiconosVector& v) {
+/// A row t, q, qd and, when `lambda` is given, one cell per contact row of `inters` (empty if none).
+void row(double t, const SiconosVector& q, const SiconosVector& v, const std::vector<SP::Interaction>* inters = nullptr,
+         double h = 0, bool empty_lambda = false) {
   last_t = t;
   std::printf("%.17g", t);
   for (unsigned i = 0; i < q.size(); ++i) std::printf(",%.17g", q(i));
   for (unsigned i = 0; i < v.size(); ++i) std::printf(",%.17g", v(i));
+  if (inters) {
+    for (const auto& inter : *inters) {
+      for (unsigned r = 0; r < inter->dimension(); ++r) {
+        if (empty_lambda) std::printf(",");
+        else std::printf(",%.17g", inter->lambda(1)->getValue(r) / h);
+      }
+    }
+  }
   std::printf("\n");
 }
 
@@ -139,6 +151,7 @@ int main(int argc, char** argv) {
   SP::NonSmoothDynamicalSystem nsds(new NonSmoothDynamicalSystem(t0, T));
   nsds->insertDynamicalSystem(body);
   const std::vector<std::vector<double>> A0 = sc.rows(sc.q0);
+  std::vector<SP::Interaction> inters;  // one per contact, in sc.contacts' order
   for (const auto& c : sc.contacts) {
     std::vector<std::size_t> rows{c.normal};
     rows.insert(rows.end(), c.tangents.begin(), c.tangents.end());
@@ -156,14 +169,20 @@ int main(int argc, char** argv) {
     }
     SP::NonSmoothLaw law(dim == 1 ? static_cast<NonSmoothLaw*>(new NewtonImpactNSL(0.0))
                                   : static_cast<NonSmoothLaw*>(new NewtonImpactFrictionNSL(0.0, 0.0, c.mu, dim)));
-    nsds->link(SP::Interaction(new Interaction(law, relation)), body);
+    inters.push_back(SP::Interaction(new Interaction(law, relation)));
+    nsds->link(inters.back(), body);
   }
   SP::TimeDiscretisation td(new TimeDiscretisation(t0, h));
   std::printf("t");
   for (const auto& c : sc.coordinates) std::printf(",q_%s", c.c_str());
   for (const auto& c : sc.coordinates) std::printf(",qd_%s", c.c_str());
+  if (method == "moreau")
+    for (const auto& c : sc.contacts) {
+      std::printf(",lambda_%s", c.name.c_str());
+      for (const auto k : c.tangents) std::printf(",lambda_%s", sc.constraints[k].c_str());
+    }
   std::printf("\n");
-  row(t0, *body->q(), *body->velocity());
+  row(t0, *body->q(), *body->velocity(), method == "moreau" ? &inters : nullptr, h, true);
   try {
     if (method == "moreau") {
       SP::MoreauJeanOSI osi(new MoreauJeanOSI(theta));
@@ -181,7 +200,7 @@ int main(int argc, char** argv) {
       sim->setNewtonMaxIteration(50);
       while (sim->hasNextEvent()) {
         sim->computeOneStep();
-        row(sim->nextTime(), *body->q(), *body->velocity());
+        row(sim->nextTime(), *body->q(), *body->velocity(), &inters, h);
         sim->nextStep();
       }
     } else {

@@ -1,6 +1,7 @@
 # Siconos's runs against rbhd (README "Real peers"): the event-driven scheme with rbhd's scleronomous
 # relations dates both impacts of the tilted bar at rounding level; Moreau–Jean with a FrictionContact
-# finds the block's slip-to-stick on the incline within one step after rbhd's; the event-driven scheme
+# finds the block's slip-to-stick on the incline within one step after rbhd's, with contact forces that
+# pass compare's checks; the event-driven scheme
 # refuses friction (Siconos 4.4's LsodarOSI has none) with a message.
 # cmake -DRBHD=… -DSICONOS=… -DDIR=… -P siconos_friction.cmake
 execute_process(COMMAND ${RBHD} scenarios export ${DIR} RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -53,6 +54,11 @@ string(JSON dt GET "${out}" events 0 dt)
 message(STATUS "Siconos Moreau-Jean h 1e-3, incline: ${cause} dt ${dt}")
 if(NOT missing STREQUAL "OFF" OR NOT cause STREQUAL "slip_to_stick" OR NOT (dt GREATER 0 AND dt LESS 1e-3))
   message(FATAL_ERROR "the incline's slip_to_stick: missing ${missing}, dt ${dt} (expected within one step after rbhd's): ${out}")
+endif()
+# Its lambda_ columns (the step's percussion over h) are inside the cone and oppose the sliding.
+string(JSON forces LENGTH "${out}" force_violations)
+if(NOT forces EQUAL 0)
+  message(FATAL_ERROR "the incline's contact forces: ${forces} violations: ${out}")
 endif()
 
 # Friction in the event-driven scheme: refused, exit code 2, naming the reason.
