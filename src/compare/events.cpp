@@ -62,7 +62,7 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
       for (auto n : K.normals().minus(to).indices()) {
         const double va = idx(r.vel[k - 1], n), vb = idx(r.vel[k], n), ga = idx(r.gap[k - 1], n);
         if (va < -vel_tol && vb > vel_tol && ga + va * (c.t[k] - c.t[k - 1]) <= gap_tol) {
-          events.push_back({c.t[k - 1] + std::max(0.0, ga) / -va, k, c.t[k - 1], from, to, true, to.with(n)});
+          events.push_back({c.t[k - 1] + std::max(0.0, ga) / -va, k, from, to, true, to.with(n)});
           previous = k;
           break;
         }
@@ -96,7 +96,7 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
     }
     const double te = t.value_or(c.t[k]);
     if (!events.empty() && events.back().t == te && !events.back().bounce) events.back().to = to, events.back().touched = events.back().touched | to;  // a chain
-    else events.push_back({te, k, c.t[k - 1], from, to, false, to});
+    else events.push_back({te, k, from, to, false, to});
     previous = k;
   }
   return events;

@@ -57,7 +57,6 @@ struct MatchedEvent {
 struct CandidateEvent {
   double t = 0;
   std::size_t row = 0;  ///< the first row after the event (of a chain at one instant, its first step)
-  double t_row_before = 0;  ///< the time of the row before `row`: between the two the candidate is not seen
   Mode from, to;
   bool bounce = false;  ///< an impact that left the contact set unchanged
   Mode touched;         ///< every constraint that joined at this instant (a bounce's normal too)
