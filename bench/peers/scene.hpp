@@ -38,8 +38,8 @@ struct Scene {
 };
 
 /// The scene of SCENARIO.json (its model from models/ beside it). Throws std::runtime_error unless its
-/// mass matrix and its force are constant (ball, chapter, bar, box, disk, incline, rocking block, the
-/// 3-D blocks and balls) and its contacts all have the same number of tangential rows.
+/// mass matrix and its force are constant (ball, chapter, bar, box, disk, incline, rocking block,
+/// V-groove, the 3-D block, ball and cube) and its contacts all have the same number of tangential rows.
 Scene read_scene(const std::string& scenario_path);
 
 }  // namespace rbhd_peers
