@@ -187,7 +187,7 @@ scenario("block_slide_3d", "block_3d", ["floor"], ["0", "0", "0"], ["2", "0", "-
          closed=block3d(2, -1, mp.mpf(2) / 5), closed_text="closed form: t = |v_z|/(μg), |v_x|/(μg)")
 scenario("cube_edge_3d", "cube_edge_3d", [], ["0", "1/2", "0", "7/10"], ["1", "0", "1/2", "0"], "3/5",
          "3-D: a cube falls onto an edge while sliding along it, pivots onto a face, and slides to rest under friction pyramids",
-         scalar="mp50", tol="1e-30")  # mp100 at 1e-40 stops with step_failure at t = 0.3987 (a stick-to-slip of BLx that at once crosses back)
+         tol="1e-45")  # at 1e-40 mp100 stops with step_failure at t = 0.3987 (BLx's slip crosses back at once: an open bug); 1e-35 and 1e-45 agree to 33 digits
 
 
 def run(rbhd, s, scalar, tol):
