@@ -1,7 +1,7 @@
 // Guard time against the number of touching rows (README, "Guards that scale"; issue 15 §4).
 //
 //   ./build/rbhd_guard_scale [--scalar double|rational|both] [--budget SECONDS] [--enumeration]
-//                            [--achievable]
+//                            [--achievable | --only-achievable]
 //
 // Scenes (polyhedral models built here, every state at a contact, mode I = {}):
 //   fan k      a point (n = 2, M = 1) at the apex of k frictionless walls through the origin with
@@ -16,8 +16,11 @@
 //              each (μ = 1/2), under gravity; "rest": qd = 0; "impact": the stack falls at speed 1.
 // Each guard is timed once; fast ones are repeated to about 0.3 s and the mean is printed. Once a
 // scene's guard exceeds the budget (default 30 s) its larger sizes are skipped and printed as "—".
-// --enumeration times the reference enumeration (guard_by_enumeration) instead of the guard.
-// --achievable also times modes (𝒥) and achievable (Γ̃) on the small fans and boxes.
+// --enumeration times the reference enumerations (guard_by_enumeration, modes_by_enumeration,
+// achievable_by_enumeration) instead. --achievable also times modes (𝒥) and achievable (Γ̃) on the
+// fans k = 2…12, the boxes on 1–4 corners and a valley of k = 8…32 walls (below; u = 0, the scenes'
+// force); --only-achievable
+// times those alone.
 #include "rbhd/rbhd.hpp"
 
 #include <chrono>
@@ -72,6 +75,24 @@ Scene box(int corners, bool impact) {
   PolyhedralModel<Q> m(K, Mat<Q>::Identity(3, 3), C, Vec<Q>::Zero(rows), mu, gravity);
   const Vec<Q> qd = impact ? Vec<Q>((Vec<Q>(3) << Q(1, 4), Q(0), Q(-1)).finished()) : Vec<Q>(Vec<Q>::Zero(3));
   return {impact ? "box impact" : "box rest", corners, m, State<Q>{Vec<Q>::Zero(3), qd}};
+}
+
+/// A point (n = 2, M = 1) above k walls tangent to the parabola y = x²/2 at the slopes
+/// s_j = j − (k−1)/2: a_j(q) = y − s_j x + s_j²/2, under the force (0, −1). Only ∅, each wall and each
+/// pair of neighbours touch at once (2k normal sets of 2^k).
+Scene valley(int k, bool) {
+  ConstraintSet K;
+  Mat<Q> C(k, 2);
+  Vec<Q> d(k);
+  for (int j = 0; j < k; ++j) {
+    K.add_normal("w" + std::to_string(j));
+    const Q s(2 * j - (k - 1), 2);
+    C(j, 0) = -s;
+    C(j, 1) = Q(1);
+    d[j] = s * s / 2;
+  }
+  PolyhedralModel<Q> m(K, Mat<Q>::Identity(2, 2), C, d, {}, (Vec<Q>(2) << Q(0), Q(-1)).finished());
+  return {"valley rest", k, m, State<Q>{Vec<Q>::Zero(2), Vec<Q>::Zero(2)}};
 }
 
 /// Box b has coordinates (x_b, y_b, θ_b); a bottom corner at (±1/2, −1/2) from its centre touches the
@@ -134,7 +155,7 @@ std::string ms(double s) {
 }
 
 struct Options {
-  bool rational = true, floating = true, enumeration = false, achievable = false;
+  bool rational = true, floating = true, enumeration = false, achievable = false, only_achievable = false;
   double budget = 30;
 };
 
@@ -169,22 +190,41 @@ void guards(const Options& o) {
     }
 }
 
-/// 𝒥 and Γ̃ (the same subset enumeration appears there).
+/// 𝒥 and Γ̃ of one scene in S: "count time" for each, "—" once a smaller size exceeded the budget.
+template <class S> std::pair<std::string, std::string> time_achievable(const Scene& sc, const Options& o, bool& skip_m, bool& skip_a) {
+  const auto m = sc.model.template cast<S>();
+  std::string tm = "—", ta = "—";
+  if (!skip_m) {
+    std::size_t count = 0;
+    const double t = seconds([&] { count = (o.enumeration ? modes_by_enumeration(m) : modes(m)).modes.size(); });
+    tm = std::to_string(count) + " " + ms(t) + (t > o.budget ? "!" : "");
+    skip_m = t > o.budget;
+  }
+  if (!skip_a) {
+    std::size_t count = 0;
+    const Input<S> in{S(0), Vec<S>()};
+    const double t = seconds([&] { count = (o.enumeration ? achievable_by_enumeration(m, in) : achievable(m, in)).transitions.size(); });
+    ta = std::to_string(count) + " " + ms(t) + (t > o.budget ? "!" : "");
+    skip_a = t > o.budget;
+  }
+  return {tm, ta};
+}
+
+/// 𝒥 and Γ̃ (the same subset enumeration appears there): the number of modes, resp. pairs, and the time.
 void achievables(const Options& o) {
-  std::printf("\n%-13s %4s %7s %12s %11s %12s\n", "scene", "size", "modes", "modes time", "Γ̃ entries", "Γ̃ time");
-  const auto one = [&](const Scene& sc) {
-    std::size_t n_modes = 0, n_gamma = 0;
-    const double tm = seconds([&] { n_modes = modes(sc.model).modes.size(); });
-    const Input<Q> in{Q(0), Vec<Q>()};
-    const double ta = seconds([&] { n_gamma = achievable(sc.model, in).transitions.size(); });
-    std::printf("%-13s %4d %7zu %12s %11zu %12s\n", sc.name.c_str(), sc.size, n_modes, ms(tm).c_str(), n_gamma, ms(ta).c_str());
-    std::fflush(stdout);
-    return ta > o.budget;
-  };
-  for (int k : {2, 4, 6, 8})
-    if (one(fan(k, false))) break;
-  for (int c : {1, 2})
-    if (one(box(c, false))) break;
+  std::printf("\n%-10s %4s %20s %20s %20s %20s\n", "scene", "size", "modes double", "modes rational", "Γ̃ double", "Γ̃ rational");
+  const std::vector<std::pair<std::function<Scene(int, bool)>, std::vector<int>>> families{{fan, {2, 4, 6, 8, 10, 12}}, {box, {1, 2, 3, 4}}, {valley, {8, 16, 24, 32}}};
+  for (const auto& [make, sizes] : families) {
+    bool skip[4] = {!o.floating, !o.floating, !o.rational, !o.rational};
+    for (int size : sizes) {
+      const Scene sc = make(size, false);
+      const auto [md, ad] = time_achievable<double>(sc, o, skip[0], skip[1]);
+      const auto [mq, aq] = time_achievable<Q>(sc, o, skip[2], skip[3]);
+      const std::string name = sc.name.substr(0, sc.name.find(' '));
+      std::printf("%-10s %4d %20s %20s %20s %20s\n", name.c_str(), size, md.c_str(), mq.c_str(), ad.c_str(), aq.c_str());
+      std::fflush(stdout);
+    }
+  }
 }
 
 }  // namespace
@@ -203,12 +243,14 @@ int main(int argc, char** argv) {
       o.enumeration = true;
     } else if (a == "--achievable") {
       o.achievable = true;
+    } else if (a == "--only-achievable") {
+      o.achievable = o.only_achievable = true;
     } else {
-      std::fprintf(stderr, "usage: %s [--scalar double|rational|both] [--budget SECONDS] [--enumeration] [--achievable]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--scalar double|rational|both] [--budget SECONDS] [--enumeration] [--achievable] [--only-achievable]\n", argv[0]);
       return 2;
     }
   }
-  guards(o);
+  if (!o.only_achievable) guards(o);
   if (o.achievable) achievables(o);
   return 0;
 }

@@ -39,5 +39,8 @@
   template Mat<S> detail::force_directions<S>(const Snapshot<S>&, const ContactSystem<S>&, const Mat<S>&); \
   template void detail::solve_forces<S>(ContactSystem<S>&, const Mat<S>&, const Vec<S>&, const Vec<S>&); \
   template ModeSet<S> modes<S>(const PolyhedralModel<S>&);                                          \
+  template ModeSet<S> modes_by_enumeration<S>(const PolyhedralModel<S>&);                           \
   template AchievableSet<S> achievable<S>(const PolyhedralModel<S>&, const Input<S>&, bool);        \
+  template AchievableSet<S> achievable_by_enumeration<S>(const PolyhedralModel<S>&, const Input<S>&, bool); \
+  template AchievableSet<S> achievable_by_search<S>(const PolyhedralModel<S>&, const Input<S>&, std::size_t); \
   }

@@ -24,7 +24,7 @@ target_link_libraries(rbhd_tests PRIVATE rbhd_testing)
 target_compile_options(rbhd_tests PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(rbhd_properties properties.cpp properties_friction.cpp properties_guard.cpp generators.cpp generators_spatial.cpp)
+add_executable(rbhd_properties properties.cpp properties_friction.cpp properties_guard.cpp properties_achievable.cpp generators.cpp generators_spatial.cpp)
 target_link_libraries(rbhd_properties PRIVATE rbhd_testing rapidcheck rapidcheck_gtest)
 target_compile_options(rbhd_properties PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_properties DISCOVERY_TIMEOUT 60

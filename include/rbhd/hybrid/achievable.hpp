@@ -56,6 +56,18 @@ template <class S> struct AchievableSet {
 };
 
 /// Γ̃ at input (t, u) for a polyhedral model; with `why`, the reason for each pair of Γ outside it.
+/// Without `why`, each context (touching set, case, scope, signs) is searched as the guard's tree
+/// with the velocity among the variables, a non-impulsive context is solved once for every mode I it
+/// serves, and an impulsive one tries only what solves it with I = ∅ (proofs/achievable_exact.md,
+/// "Without trying every combination"); with `why`, every
+/// combination is tried, since each one's refutation is reported.
 template <class S> AchievableSet<S> achievable(const PolyhedralModel<S>& m, const Input<S>& in = {}, bool why = false);
+
+/// Γ̃ by the search, with contexts of at most `enumerate_up_to` candidates tried one by one (0: every
+/// context searched). The same answer as the enumeration.
+template <class S> AchievableSet<S> achievable_by_search(const PolyhedralModel<S>& m, const Input<S>& in, std::size_t enumerate_up_to);
+
+/// The same answer by trying every combination of every mode (the reference of the tests).
+template <class S> AchievableSet<S> achievable_by_enumeration(const PolyhedralModel<S>& m, const Input<S>& in = {}, bool why = false);
 
 }  // namespace rbhd

@@ -43,6 +43,10 @@ template <class S> struct ModeSet {
 /// certificate per minimal excluded normal set. Supersets of an infeasible set are infeasible too.
 template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m);
 
+/// The same set by trying every normal set in increasing order of bits (the reference of the tests;
+/// `modes` extends only realisable sets, proofs/modes_subsets.md, and gives the identical answer).
+template <class S> ModeSet<S> modes_by_enumeration(const PolyhedralModel<S>& m);
+
 /// The chapter's order of modes: by size, then lexicographically by constraint indices.
 inline bool chapter_order(Mode a, Mode b) {
   if (a.size() != b.size()) return a.size() < b.size();

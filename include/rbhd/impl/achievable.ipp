@@ -37,76 +37,151 @@ template <class S> void name_candidate_rows(NamedSystem<S>& ns, const Snapshot<S
             (c == Case::impulsive ? " qd⁺" : " q̈") + " > 0");
   });
 }
-}  // namespace detail
 
-template <class S> AchievableSet<S> achievable(const PolyhedralModel<S>& m, const Input<S>& in, bool why) {
-  const ConstraintSet& K = m.constraints();
-  const Eigen::Index n = m.n();
-  const ModeSet<S> J_all = modes(m);
-  AchievableSet<S> r;
-  r.exact = ScalarTraits<S>::is_exact;
-  // Configurations where exactly T touches, for each realisable normal set T.
+/// The velocity conditions of an impact on k ∈ T∖I in mode I: A_I qd = 0, A_k qd < 0.
+template <class S> auto impact_velocity(const Snapshot<S>& x, Mode I, std::size_t k) {
+  return [&x, I, k](NamedSystem<S>& ns) {
+    const ConstraintSet& K = x.constraints();
+    const Eigen::Index vars = ns.lp.variables();
+    for (auto i : I.indices()) {
+      ns.lp.equal(on_qd<S>(x.A.row(static_cast<Eigen::Index>(i)).transpose(), vars), S(0));
+      ns.name("A_" + K[i].name + " qd = 0");
+    }
+    ns.lp.greater(on_qd<S>(Vec<S>(-x.A.row(static_cast<Eigen::Index>(k)).transpose()), vars), S(0));
+    ns.name("A_" + K[k].name + " qd < 0");
+  };
+}
+
+/// The velocity conditions of no impact with I_FA = S at touching set T: A_S qd = 0, A_k qd > 0 for
+/// k ∈ T∖S, and σ_i A_i qd > 0 for the tangential rows of S's normals outside S.
+template <class S> auto scope_velocity(const Snapshot<S>& x, Mode T, Mode Sc, Slip sigma) {
+  return [&x, T, Sc, sigma = std::move(sigma)](NamedSystem<S>& ns) {
+    const ConstraintSet& K = x.constraints();
+    const Eigen::Index vars = ns.lp.variables();
+    const auto row = [&](std::size_t k) -> Vec<S> { return x.A.row(static_cast<Eigen::Index>(k)).transpose(); };
+    for (auto i : Sc.indices()) ns.lp.equal(on_qd<S>(row(i), vars), S(0)), ns.name("A_" + K[i].name + " qd = 0");
+    for (auto k : T.minus(Sc).indices()) ns.lp.greater(on_qd<S>(row(k), vars), S(0)), ns.name("A_" + K[k].name + " qd > 0");
+    for (const auto& [i, s] : sigma) {
+      ns.lp.greater(on_qd<S>(Vec<S>(S(s) * row(i)), vars), S(0));
+      ns.name(std::string(s < 0 ? "−" : "") + "A_" + K[i].name + " qd > 0");
+    }
+  };
+}
+
+/// The LP of one combination (proofs/achievable_exact.md), in (qd, P̂ or λ): the velocity conditions
+/// of its case, A_J · motion = 0, U_J ≥ 0 and the strict separation rows of `scope`.
+template <class S, class Velocity>
+NamedSystem<S> candidate_system(const Snapshot<S>& x, const ContactSystem<S>& sys, Case c, Mode scope, const Velocity& velocity, bool why) {
+  const ConstraintSet& K = x.constraints();
+  const Eigen::Index n = x.n();
+  const auto nJ = static_cast<Eigen::Index>(sys.rows.size());
+  const Eigen::Index vars = n + nJ;  // (qd, P̂ or λ)
+  NamedSystem<S> ns(vars);
+  velocity(ns);
+  Affine<S> F{Mat<S>::Zero(nJ, vars), Vec<S>::Zero(nJ)};
+  F.L.rightCols(nJ) = Mat<S>::Identity(nJ, nJ);
+  Affine<S> Mo{Mat<S>::Zero(n, vars), Vec<S>::Zero(n)};
+  Mo.L.rightCols(nJ) = sys.W;
+  if (c == Case::impulsive) Mo.L.leftCols(n) = Mat<S>::Identity(n, n);  // qd⁺ = qd + W P̂
+  else Mo.c = sys.base;                                                  // q̈ = M⁻¹ f + W λ
+  for (auto k : sys.rows) {  // A_J · motion = 0 (Ȧ = 0 for polyhedral models)
+    const Vec<S> a = x.A.row(static_cast<Eigen::Index>(k)).transpose();
+    ns.lp.equal((a.transpose() * Mo.L).transpose(), a.dot(Mo.c));
+    ns.name("A_" + K[k].name + (c == Case::impulsive ? " qd⁺ = 0" : " q̈ = 0"));
+  }
+  add_admissibility_rows(ns.lp, x, sys.rows, F, S(0));  // variables, not computed values: entries are the scale
+  add_separation_rows(ns.lp, x, scope, sys.J, sys.slip, Mo, Vec<S>(Vec<S>::Zero(x.A.rows())), S(0));
+  if (why) name_candidate_rows(ns, x, sys, c, scope);
+  return ns;
+}
+
+/// A solution of a combination's LP and its margin: one with every inequality > 0 where there is one.
+template <class S> struct Witness {
+  Vec<S> x;
+  std::optional<S> margin;
+  bool positive;
+};
+template <class S> std::optional<Witness<S>> combination_witness(const LinearSystem<S>& lp) {
+  auto w = lp.solve();
+  if (!w) return std::nullopt;
+  std::optional<S> margin = lp.smallest_inequality(w->x);
+  bool positive = !margin || Tolerance<S>::sign(*margin, S(1)) > 0;
+  if (!positive) {  // on a boundary: a witness with every inequality > 0, if there is one
+    if (auto inside = lp.strictly().solve()) {
+      w = std::move(inside);
+      margin = lp.smallest_inequality(w->x);
+      positive = true;
+    }
+  }
+  return Witness<S>{std::move(w->x), std::move(margin), positive};
+}
+
+/// The witnesses of one mode I as combinations are offered in the enumeration's order: the first
+/// with a positive margin for each J, else the first with margin 0.
+template <class S> struct TargetWitnesses {
+  std::vector<AchievableTransition<S>>& out;
+  std::vector<Mode> found;                             // targets J with a witness of positive margin already
+  std::vector<std::pair<Mode, std::size_t>> boundary;  // targets J with a witness of margin 0 only
+  bool done(Mode J) const { return std::find(found.begin(), found.end(), J) != found.end(); }
+  void offer(AchievableTransition<S> t, bool positive) {
+    if (done(t.to)) return;
+    const auto b = std::find_if(boundary.begin(), boundary.end(), [&](const auto& e) { return e.first == t.to; });
+    if (!positive && b != boundary.end()) return;  // a margin-0 witness is kept only until a better one
+    const Mode J = t.to;
+    if (b != boundary.end()) {
+      out[b->second] = std::move(t);
+      boundary.erase(b);
+    } else {
+      if (!positive) boundary.push_back({J, out.size()});
+      out.push_back(std::move(t));
+    }
+    if (positive) found.push_back(J);
+  }
+};
+
+/// Γ's order: by I, then J in 𝒥's order.
+template <class S> void sort_in_gamma_order(std::vector<AchievableTransition<S>>& t, const ModeSet<S>& J_all) {
+  const auto pos = [&](Mode M) { return *J_all.find(M); };
+  std::sort(t.begin(), t.end(), [&](const auto& a, const auto& b) {
+    return pos(a.from) != pos(b.from) ? pos(a.from) < pos(b.from) : pos(a.to) < pos(b.to);
+  });
+}
+
+/// Configurations where exactly T touches, for each realisable normal set T.
+template <class S> std::vector<std::pair<Mode, Vec<S>>> touching_configurations(const PolyhedralModel<S>& m, const ModeSet<S>& J_all) {
   std::vector<std::pair<Mode, Vec<S>>> touch;
   for (const auto& w : J_all.modes) {
-    if (!(w.mode & K.tangentials()).empty()) continue;  // normal sets only
-    if (const auto q = detail::touching_lp(m, w.mode, true).solve()) touch.push_back({w.mode, q->x});
+    if (!(w.mode & m.constraints().tangentials()).empty()) continue;  // normal sets only
+    if (const auto q = touching_lp(m, w.mode, true).solve()) touch.push_back({w.mode, q->x});
   }
+  return touch;
+}
+}  // namespace detail
+
+template <class S> AchievableSet<S> achievable_by_enumeration(const PolyhedralModel<S>& m, const Input<S>& in, bool why) {
+  const ConstraintSet& K = m.constraints();
+  const Eigen::Index n = m.n();
+  const ModeSet<S> J_all = modes_by_enumeration(m);
+  AchievableSet<S> r;
+  r.exact = ScalarTraits<S>::is_exact;
+  const auto touch = detail::touching_configurations(m, J_all);
   const Snapshot<S> x = snapshot(m, State<S>{J_all.modes.front().q, Vec<S>::Zero(n)}, in);
-  const auto row = [&](std::size_t k) -> Vec<S> { return x.A.row(static_cast<Eigen::Index>(k)).transpose(); };
-  const auto A = [&](std::size_t k) { return "A_" + K[k].name + " qd"; };
-  const Vec<S> no_d = Vec<S>::Zero(x.A.rows());
   std::vector<Refutation<S>> refuted;  // with `why`: every combination without a solution
 
   for (const auto& wI : J_all.modes) {
     const Mode I = wI.mode;
-    std::vector<Mode> found;  // targets J with a witness of positive margin already
-    std::vector<std::pair<Mode, std::size_t>> boundary;  // targets J with a witness of margin 0 only
+    detail::TargetWitnesses<S> targets{r.transitions, {}, {}};
     // Tries one candidate (J, slip) at configuration qT under the velocity conditions `velocity`.
     const auto attempt = [&](Mode J, const Slip& slip, Case c, Mode T, Mode scope, const Vec<S>& qT, const auto& velocity) {
-      if (std::find(found.begin(), found.end(), J) != found.end()) return;
+      if (targets.done(J)) return;
       const ContactSystem<S> sys = contact_system(x, J, slip, c);
-      const auto nJ = static_cast<Eigen::Index>(sys.rows.size());
-      const Eigen::Index vars = n + nJ;  // (qd, P̂ or λ)
-      detail::NamedSystem<S> ns(vars);
-      velocity(ns);
-      Affine<S> F{Mat<S>::Zero(nJ, vars), Vec<S>::Zero(nJ)};
-      F.L.rightCols(nJ) = Mat<S>::Identity(nJ, nJ);
-      Affine<S> Mo{Mat<S>::Zero(n, vars), Vec<S>::Zero(n)};
-      Mo.L.rightCols(nJ) = sys.W;
-      if (c == Case::impulsive) Mo.L.leftCols(n) = Mat<S>::Identity(n, n);  // qd⁺ = qd + W P̂
-      else Mo.c = sys.base;                                                  // q̈ = M⁻¹ f + W λ
-      for (auto k : sys.rows) {  // A_J · motion = 0 (Ȧ = 0 for polyhedral models)
-        ns.lp.equal((row(k).transpose() * Mo.L).transpose(), row(k).dot(Mo.c));
-        ns.name("A_" + K[k].name + (c == Case::impulsive ? " qd⁺ = 0" : " q̈ = 0"));
-      }
-      add_admissibility_rows(ns.lp, x, sys.rows, F, S(0));  // variables, not computed values: entries are the scale
-      add_separation_rows(ns.lp, x, scope, J, sys.slip, Mo, no_d, S(0));
-      if (why) detail::name_candidate_rows(ns, x, sys, c, scope);
-      auto w = ns.lp.solve();
+      detail::NamedSystem<S> ns = detail::candidate_system(x, sys, c, scope, velocity, why);
+      auto w = detail::combination_witness(ns.lp);
       if (!w) {
         if (why) refuted.push_back({c, T, scope, J, sys.slip, std::move(ns.rows), ns.lp.farkas().value_or(Vec<S>())});
         return;
       }
-      std::optional<S> margin = ns.lp.smallest_inequality(w->x);
-      bool positive = !margin || Tolerance<S>::sign(*margin, S(1)) > 0;
-      if (!positive) {  // on a boundary: a witness with every inequality > 0, if there is one
-        if (auto inside = ns.lp.strictly().solve()) {
-          w = std::move(inside);
-          margin = ns.lp.smallest_inequality(w->x);
-          positive = true;
-        }
-      }
-      const auto b = std::find_if(boundary.begin(), boundary.end(), [&](const auto& e) { return e.first == J; });
-      if (!positive && b != boundary.end()) return;  // a margin-0 witness is kept only until a better one
-      AchievableTransition<S> t{I, J, c, qT, w->x.head(n), margin};
-      if (b != boundary.end()) {
-        r.transitions[b->second] = std::move(t);
-        boundary.erase(b);
-      } else {
-        if (!positive) boundary.push_back({J, r.transitions.size()});
-        r.transitions.push_back(std::move(t));
-      }
-      if (positive) found.push_back(J);
+      targets.offer({I, J, c, qT, w->x.head(n), w->margin}, w->positive);
     };
     // When no velocity realises a case, no candidate of it can succeed: recorded once, for every J.
     const auto no_velocity = [&](Case c, Mode T, Mode scope, const auto& velocity) {
@@ -121,10 +196,7 @@ template <class S> AchievableSet<S> achievable(const PolyhedralModel<S>& m, cons
       const Mode iv = K.over_normals(T);
       // Impulsive: A_I qd = 0 and some k ∈ T∖I_n with A_k qd < 0; candidates J ⊆ I_IV.
       for (auto k : T.minus(I).indices()) {
-        const auto impacting = [&](detail::NamedSystem<S>& ns) {
-          for (auto i : I.indices()) ns.lp.equal(detail::on_qd<S>(row(i), ns.lp.variables()), S(0)), ns.name(A(i) + " = 0");
-          ns.lp.greater(detail::on_qd<S>(Vec<S>(-row(k)), ns.lp.variables()), S(0)), ns.name(A(k) + " < 0");
-        };
+        const auto impacting = detail::impact_velocity(x, I, k);
         if (no_velocity(Case::impulsive, T, iv, impacting)) continue;
         for_each_subset(iv, [&](Mode J) {
           if (J == I || !K.alpha_closed(J)) return;
@@ -139,14 +211,7 @@ template <class S> AchievableSet<S> achievable(const PolyhedralModel<S>& m, cons
         // Tangential rows of S's normals outside S have non-zero velocity of sign σ.
         const Mode signed_rows = K.over_normals(K.alpha(Sc)).minus(Sc);
         detail::for_each_slip(signed_rows, {}, [&](const Slip& sigma) {
-          const auto velocity = [&](detail::NamedSystem<S>& ns) {
-            for (auto i : Sc.indices()) ns.lp.equal(detail::on_qd<S>(row(i), ns.lp.variables()), S(0)), ns.name(A(i) + " = 0");
-            for (auto k : T.minus(Sc).indices()) ns.lp.greater(detail::on_qd<S>(row(k), ns.lp.variables()), S(0)), ns.name(A(k) + " > 0");
-            for (const auto& [i, s] : sigma) {
-              ns.lp.greater(detail::on_qd<S>(Vec<S>(S(s) * row(i)), ns.lp.variables()), S(0));
-              ns.name((s < 0 ? "−" : "") + A(i) + " > 0");
-            }
-          };
+          const auto velocity = detail::scope_velocity(x, T, Sc, sigma);
           if (no_velocity(Case::non_impulsive, T, Sc, velocity)) return;
           for_each_subset(Sc, [&](Mode J) {
             if (J == I || !K.alpha_closed(J)) return;
@@ -171,11 +236,7 @@ template <class S> AchievableSet<S> achievable(const PolyhedralModel<S>& m, cons
     }
     refuted.clear();
   }
-  // Γ's order: by I, then J in 𝒥's order.
-  const auto pos = [&](Mode M) { return *J_all.find(M); };
-  std::sort(r.transitions.begin(), r.transitions.end(), [&](const auto& a, const auto& b) {
-    return pos(a.from) != pos(b.from) ? pos(a.from) < pos(b.from) : pos(a.to) < pos(b.to);
-  });
+  detail::sort_in_gamma_order(r.transitions, J_all);
   return r;
 }
 

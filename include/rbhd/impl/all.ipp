@@ -2,6 +2,8 @@
 #pragma once
 
 #include "rbhd/impl/achievable.ipp"
+#include "rbhd/impl/achievable_search.ipp"
+#include "rbhd/impl/candidate_search.ipp"
 #include "rbhd/impl/contact.ipp"
 #include "rbhd/impl/domain.ipp"
 #include "rbhd/impl/flow.ipp"

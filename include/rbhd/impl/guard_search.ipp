@@ -9,6 +9,7 @@
 //    infeasible; each leaf is the enumeration's candidate, decided by the same code.
 
 #include "rbhd/hybrid/guard.hpp"
+#include "rbhd/impl/candidate_search.ipp"
 #include "rbhd/impl/guard.ipp"
 #include "rbhd/solve/qp.hpp"
 
@@ -18,214 +19,31 @@
 namespace rbhd {
 
 namespace detail {
-/// A decision on one row of the scope; `open` until the search makes it.
-enum class Choice : signed char { open, in, out, slide_up, slide_down };
-
-/// Whether the partial system of `choice` (proofs/guard_search.md §1) has a solution: forces λ of
-/// the rows not out (λ_k ≥ 0 for normals, μ λ_{α(i)} ± λ_i ≥ 0 for tangentials still open or
-/// sticking), sliding rows folded into their normal's direction, and the motion m = base + M⁻¹ B λ
-/// with A_k m + d_k = 0 on rows in J, > 0 (≥ 0 unless `strict`) on decided separating rows, ≥ 0 on
-/// open normals.
+/// The guard's partial system (proofs/guard_search.md §1): the motion fixed by the state (qd⁻ or
+/// M⁻¹ f at zero force), rows beside the scope sliding with their velocity's sign.
 template <class S> bool partial_feasible(const Snapshot<S>& x, const GuardResult<S>& g, const std::vector<Choice>& choice, bool strict) {
   const ConstraintSet& K = x.constraints();
-  const bool coulomb = x.sliding == SlidingFriction::coulomb;
-  const Vec<S> d = separation_offset(x, g.kind);
-  const Vec<S> base = g.kind == Case::impulsive ? x.qd : Vec<S>(x.Minv * x.f);
-  std::vector<std::size_t> var;  // the row of each force variable
-  std::vector<Eigen::Index> column(K.size(), -1);
-  const auto add = [&](std::size_t r) {
-    column[r] = static_cast<Eigen::Index>(var.size());
-    var.push_back(r);
-  };
-  for (auto k : (g.scope & K.normals()).indices())
-    if (choice[k] != Choice::out) add(k);
-  for (auto i : (g.scope & K.tangentials()).indices())
-    if (column[K.alpha(i)] >= 0 && (choice[i] == Choice::open || choice[i] == Choice::in)) add(i);
-  const auto nv = static_cast<Eigen::Index>(var.size());
-  Mat<S> D(x.n(), nv);  // B: each force's direction
-  for (Eigen::Index v = 0; v < nv; ++v) D.col(v) = x.A.row(static_cast<Eigen::Index>(var[static_cast<std::size_t>(v)])).transpose();
-  if (coulomb)
-    for (auto i : K.tangentials().indices()) {
-      const Eigen::Index c = column[K.alpha(i)];
-      if (c < 0 || !g.scope.contains(K.alpha(i))) continue;
-      int s = 0;
-      if (!g.scope.contains(i)) s = x.velocity_sign(i);  // slides on with its velocity's sign
-      else if (choice[i] == Choice::slide_up) s = 1;
-      else if (choice[i] == Choice::slide_down) s = -1;
-      if (s != 0) D.col(c) -= x.mu[static_cast<Eigen::Index>(i)] * S(s) * x.A.row(static_cast<Eigen::Index>(i)).transpose();
-    }
-  const Mat<S> MD = x.Minv * D;
-  Mat<S> G = x.A * MD;
-  Vec<S> h = x.A * base + d;
-  if constexpr (!ScalarTraits<S>::is_exact) {  // cancellations to rounding noise are zeros (docs/conventions.md §7)
-    const S n(static_cast<double>(x.n()));
-    const S gs = n * max_abs<S>(x.A) * max_abs<S>(MD), hs = n * max_abs<S>(x.A) * max_abs<S>(Mat<S>(base)) + max_abs<S>(Mat<S>(d));
-    for (Eigen::Index i = 0; i < G.rows(); ++i) {
-      for (Eigen::Index j = 0; j < G.cols(); ++j)
-        if (Tolerance<S>::is_zero(G(i, j), gs)) G(i, j) = S(0);
-      if (Tolerance<S>::is_zero(h[i], hs)) h[i] = S(0);
-    }
-  }
-  LinearSystem<S> lp(nv);
-  for (Eigen::Index v = 0; v < nv; ++v) {
-    const std::size_t r = var[static_cast<std::size_t>(v)];
-    Vec<S> e = Vec<S>::Zero(nv);
-    if (K.is_normal(r)) {
-      e[v] = S(1);
-      lp.at_least(e, S(0));
-      continue;
-    }
-    const S mu = x.mu[static_cast<Eigen::Index>(r)];
-    e[column[K.alpha(r)]] = mu;
-    for (int sign : {-1, 1}) {
-      e[v] = S(sign);
-      lp.at_least(e, S(0), S(mu + S(1)));
-    }
-  }
-  for (auto r : g.scope.indices()) {
-    const auto rr = static_cast<Eigen::Index>(r);
-    const Vec<S> a = G.row(rr).transpose();
-    const bool normal = K.is_normal(r);
-    if (!normal && choice[K.alpha(r)] != Choice::in) continue;  // its normal is open or out: no condition
-    switch (choice[r]) {
-      case Choice::in: lp.equal(a, h[rr]); break;
-      case Choice::open: if (normal) lp.at_least(a, h[rr]); break;
-      case Choice::out:
-        if (normal) strict ? lp.greater(a, h[rr]) : lp.at_least(a, h[rr]);
-        break;
-      case Choice::slide_up: strict ? lp.greater(a, h[rr]) : lp.at_least(a, h[rr]); break;
-      case Choice::slide_down: strict ? lp.greater(Vec<S>(-a), S(-h[rr])) : lp.at_least(Vec<S>(-a), S(-h[rr])); break;
-    }
-  }
-  return lp.solve().has_value();
+  Slip beside;
+  for (auto i : K.tangentials().indices())
+    if (!g.scope.contains(i) && g.scope.contains(K.alpha(i))) beside[i] = x.velocity_sign(i);
+  const PartialMotion<S> pm{g.kind == Case::impulsive ? x.qd : Vec<S>(x.Minv * x.f), Mat<S>(x.n(), 0), separation_offset(x, g.kind)};
+  return partial_system(x, g.scope, choice, beside, pm, strict).solve().has_value();
 }
 
-/// A certificate of infeasibility that needs no LP (proofs/guard_search.md §3): with v_r = A_r m + d_r
-/// the quantity of row r, the rows in J give v_e = 0; a strict row r whose [A_r d_r] lies in their
-/// span has v_r = 0, and two rows r (strict) and s (strict, or an open normal's ≥ 0) with
-/// [A_r d_r] + c [A_s d_s] in that span for some c > 0 have v_r + c v_s = 0. Either contradicts.
-template <class S> bool implied_infeasible(const Snapshot<S>& x, const GuardResult<S>& g, const std::vector<Choice>& choice) {
-  const ConstraintSet& K = x.constraints();
-  const Vec<S> d = separation_offset(x, g.kind);
-  const Eigen::Index n = x.n();
-  std::vector<Vec<S>> equal, strict, weak;  // [σ A_r, σ d_r]
-  for (auto r : g.scope.indices()) {
-    const bool normal = K.is_normal(r);
-    if (!normal && choice[K.alpha(r)] != Choice::in) continue;
-    Vec<S> row(n + 1);
-    row.head(n) = x.A.row(static_cast<Eigen::Index>(r)).transpose();
-    row[n] = d[static_cast<Eigen::Index>(r)];
-    switch (choice[r]) {
-      case Choice::in: equal.push_back(row); break;
-      case Choice::open: if (normal) weak.push_back(row); break;
-      case Choice::out: if (normal) strict.push_back(row); break;
-      case Choice::slide_up: strict.push_back(row); break;
-      case Choice::slide_down: strict.push_back(-row); break;
-    }
-  }
-  if (strict.empty()) return false;
-  S scale(0);
-  for (const auto* set : {&equal, &strict, &weak})
-    for (const auto& v : *set) scale = std::max<S>(scale, max_abs<S>(Mat<S>(v)));
-  // Reduce every row modulo the span of the rows in J (Gauss–Jordan on the equalities).
-  std::vector<std::pair<Eigen::Index, Vec<S>>> basis;  // (pivot column, row with 1 there)
-  const auto reduce = [&](Vec<S> v) {
-    for (const auto& [j, b] : basis)
-      if (v[j] != S(0)) v -= S(v[j]) * b;
-    for (Eigen::Index j = 0; j <= n; ++j)
-      if (Tolerance<S>::is_zero(v[j], scale)) v[j] = S(0);
-    return v;
-  };
-  for (const auto& e : equal) {
-    Vec<S> v = reduce(e);
-    Eigen::Index j = 0;
-    while (j <= n && v[j] == S(0)) ++j;
-    if (j > n) continue;
-    v /= S(v[j]);
-    for (auto& [jb, b] : basis)
-      if (b[j] != S(0)) b -= S(b[j]) * v;
-    basis.emplace_back(j, v);
-  }
-  std::vector<Vec<S>> rs, rw;
-  for (const auto& v : strict) rs.push_back(reduce(v));
-  for (const auto& v : weak) rw.push_back(reduce(v));
-  const auto opposite = [&](const Vec<S>& a, const Vec<S>& b) {  // a = −c b for some c > 0
-    Eigen::Index j = 0;
-    while (j <= n && a[j] == S(0)) ++j;
-    if (j > n || b[j] == S(0)) return false;
-    const S c = -a[j] / b[j];
-    if (!(c > S(0))) return false;
-    for (Eigen::Index i = 0; i <= n; ++i)
-      if (!Tolerance<S>::is_zero(S(a[i] + c * b[i]), scale)) return false;
-    return true;
-  };
-  for (std::size_t r = 0; r < rs.size(); ++r) {
-    bool zero = true;
-    for (Eigen::Index j = 0; j <= n; ++j) zero = zero && rs[r][j] == S(0);
-    if (zero) return true;
-    for (std::size_t s2 = r + 1; s2 < rs.size(); ++s2)
-      if (opposite(rs[r], rs[s2])) return true;
-    for (const auto& w : rw)
-      if (opposite(rs[r], w)) return true;
-  }
-  return false;
-}
-
-/// The enumeration's position of a candidate: J's bits, then its slip as for_each_slip counts them.
-template <class S> std::pair<std::uint64_t, std::uint64_t> enumeration_key(const Snapshot<S>& x, Mode scope, const Candidate<S>& c) {
-  const auto rows = (sliding_rows(x.constraints(), c.mode, x.sliding) & scope).indices();
-  std::uint64_t bits = 0;
-  for (std::size_t r = 0; r < rows.size(); ++r)
-    if (c.slip.at(rows[r]) == -1) bits |= std::uint64_t{1} << r;
-  return {c.mode.bits(), bits};
-}
-
-/// The tree search of proofs/guard_search.md §2: a decision per row of the scope, the usual answer
-/// first (in J, sticking); a subtree is entered only when its partial system may have a solution
-/// (no certificate of §3, and the LP of §1 feasible); each leaf is decided by decide_candidate.
+/// The tree search of proofs/guard_search.md §2 (search_candidates): the usual answer first (in J,
+/// sticking); each leaf is decided by decide_candidate, and the answer sorted in the enumeration's
+/// order.
 template <class S> void admissible_by_search(const Snapshot<S>& x, GuardResult<S>& g, int max_trend_order) {
-  const ConstraintSet& K = x.constraints();
   const bool strict = g.kind == Case::impulsive || x.constant_along_flow;  // no trend can admit a zero
-  // Every normal first, then the first tangential of each normal, then the second, …: rows of the
-  // same direction at different contacts (a box's corners) are decided next to each other, so a
-  // slip direction no force can sustain is cut before the other directions multiply it.
-  std::vector<std::size_t> rows = (g.scope & K.normals()).indices();
-  std::vector<std::size_t> seen(K.size(), 0);  // tangentials of each normal placed so far
-  std::vector<std::pair<std::size_t, std::size_t>> tangential;  // (level, row)
-  for (auto i : (g.scope & K.tangentials()).indices()) tangential.emplace_back(seen[K.alpha(i)]++, i);
-  std::stable_sort(tangential.begin(), tangential.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& t : tangential) rows.push_back(t.second);
-  std::vector<Choice> choice(K.size(), Choice::open);
-  // The next position at or after p that needs a decision (a tangential of a normal out needs none).
-  const auto next = [&](std::size_t p) {
-    while (p < rows.size() && !K.is_normal(rows[p]) && choice[K.alpha(rows[p])] == Choice::out) ++p;
-    return p;
-  };
-  const auto leaf = [&] {
-    Mode J;
-    for (auto r : rows)
-      if (choice[r] == Choice::in) J = J.with(r);
+  const auto feasible = [&](const std::vector<Choice>& choice) { return partial_feasible(x, g, choice, strict); };
+  search_candidates(x, g.scope, strict, separation_offset(x, g.kind), feasible, [&](Mode J, const Slip& inside) {
     Slip slip = slip_outside(x, J, g.scope);
-    for (auto r : rows)
-      if (choice[r] == Choice::slide_up || choice[r] == Choice::slide_down) slip[r] = choice[r] == Choice::slide_up ? 1 : -1;
+    slip.insert(inside.begin(), inside.end());
     if (auto c = decide_candidate(x, g, J, slip, max_trend_order)) g.admissible.push_back(std::move(*c));
-  };
-  const auto descend = [&](const auto& self, std::size_t p) -> void {
-    p = next(p);
-    if (p == rows.size()) return leaf();
-    const std::size_t r = rows[p];
-    std::vector<Choice> options{Choice::in, Choice::out};
-    if (!K.is_normal(r) && x.sliding == SlidingFriction::coulomb) options = {Choice::in, Choice::slide_up, Choice::slide_down};
-    for (Choice o : options) {
-      choice[r] = o;
-      if (strict && implied_infeasible(x, g, choice)) continue;
-      if (next(p + 1) == rows.size() || partial_feasible(x, g, choice, strict)) self(self, p + 1);
-    }
-    choice[r] = Choice::open;
-  };
-  if (rows.empty() || partial_feasible(x, g, choice, strict)) descend(descend, 0);
+  });
+  const ConstraintSet& K = x.constraints();
   std::sort(g.admissible.begin(), g.admissible.end(), [&](const Candidate<S>& a, const Candidate<S>& b) {
-    return enumeration_key(x, g.scope, a) < enumeration_key(x, g.scope, b);
+    return enumeration_key(K, x.sliding, g.scope, a.mode, a.slip) < enumeration_key(K, x.sliding, g.scope, b.mode, b.slip);
   });
 }
 
@@ -262,22 +80,6 @@ template <class S> GuardResult<S> guard_by_search(const Snapshot<S>& x, Mode I, 
   detail::guard_finish(x, g, max_trend_order);
   return g;
 }
-
-namespace detail {
-/// The number of candidates of a scope, capped just above `cap`: each normal is out, or in with each
-/// of its tangentials of the scope sticking or sliding ± (Coulomb) or free (none).
-inline std::size_t candidate_count(const ConstraintSet& K, Mode scope, SlidingFriction sliding, std::size_t cap) {
-  std::size_t count = 1;
-  for (auto k : (scope & K.normals()).indices()) {
-    std::size_t in = 1;
-    for (auto i : (scope & K.tangentials()).indices())
-      if (K.alpha(i) == k) in *= sliding == SlidingFriction::coulomb ? 3 : 2;
-    count *= 1 + in;
-    if (count > cap) return cap + 1;
-  }
-  return count;
-}
-}  // namespace detail
 
 template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order) {
   // Few candidates are cheaper to try than to search (README, "Guards that scale": a box on one

@@ -4,6 +4,7 @@
 #include "rbhd/solve/lp.hpp"
 
 #include <algorithm>
+#include <unordered_set>
 
 namespace rbhd {
 
@@ -49,7 +50,7 @@ template <class S> Vec<S> farkas_certificate(const PolyhedralModel<S>& m, Mode N
 
 }  // namespace detail
 
-template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m) {
+template <class S> ModeSet<S> modes_by_enumeration(const PolyhedralModel<S>& m) {
   const ConstraintSet& K = m.constraints();
   ModeSet<S> r;
   r.exact = ScalarTraits<S>::is_exact;
@@ -68,6 +69,58 @@ template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m) {
     }
     for_each_subset(K.over_normals(N).minus(N), [&](Mode tangential) { r.modes.push_back({N | tangential, w->x}); });
   });
+  std::sort(r.modes.begin(), r.modes.end(),
+            [](const ModeWitness<S>& a, const ModeWitness<S>& b) { return chapter_order(a.mode, b.mode); });
+  return r;
+}
+
+/// The tree of proofs/modes_subsets.md: a normal set N is extended only by normals after its last,
+/// and only while touching_lp(N) is feasible, so every LP solved is a feasible set or a child of one.
+template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m) {
+  const ConstraintSet& K = m.constraints();
+  ModeSet<S> r;
+  r.exact = ScalarTraits<S>::is_exact;
+  const auto normals = K.normals().indices();
+  std::vector<std::pair<Mode, Vec<S>>> feasible;  // each realisable normal set with its witness
+  std::unordered_set<std::uint64_t> realisable;
+  std::vector<Mode> infeasible;                   // every infeasible set tried (minimal or not)
+  // The witness of N as the enumeration finds it: interior of N's face where possible, else any.
+  const auto witness = [&](Mode N) {
+    auto w = detail::touching_lp(m, N, true).solve();
+    if (!w) w = detail::touching_lp(m, N, false).solve();
+    return w;
+  };
+  const auto visit = [&](const auto& self, Mode N, std::size_t from) -> void {
+    for (std::size_t j = from; j < normals.size(); ++j) {
+      const Mode C = N.with(normals[j]);
+      if (std::any_of(infeasible.begin(), infeasible.end(), [&](Mode bad) { return bad.subset_of(C); })) continue;
+      auto w = witness(C);
+      if (!w) {
+        infeasible.push_back(C);
+        continue;
+      }
+      realisable.insert(C.bits());
+      feasible.push_back({C, std::move(w->x)});
+      self(self, C, j + 1);
+    }
+  };
+  if (auto w = witness(Mode())) {
+    realisable.insert(0);
+    feasible.push_back({Mode(), std::move(w->x)});
+    visit(visit, Mode(), 0);
+  } else {
+    infeasible.push_back(Mode());
+  }
+  // The minimal infeasible sets (every set less one normal realisable), in the enumeration's order.
+  std::vector<Mode> minimal;
+  for (Mode C : infeasible) {
+    const auto ks = C.indices();
+    if (std::all_of(ks.begin(), ks.end(), [&](std::size_t k) { return realisable.count(C.without(k).bits()) > 0; })) minimal.push_back(C);
+  }
+  std::sort(minimal.begin(), minimal.end(), [](Mode a, Mode b) { return a.bits() < b.bits(); });
+  for (Mode C : minimal) r.excluded.push_back({C, detail::farkas_certificate(m, C)});
+  for (const auto& [N, q] : feasible)
+    for_each_subset(K.over_normals(N).minus(N), [&](Mode tangential) { r.modes.push_back({N | tangential, q}); });
   std::sort(r.modes.begin(), r.modes.end(),
             [](const ModeWitness<S>& a, const ModeWitness<S>& b) { return chapter_order(a.mode, b.mode); });
   return r;
