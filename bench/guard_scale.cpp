@@ -16,11 +16,11 @@
 //              each (μ = 1/2), under gravity; "rest": qd = 0; "impact": the stack falls at speed 1.
 // Each guard is timed once; fast ones are repeated to about 0.3 s and the mean is printed. Once a
 // scene's guard exceeds the budget (default 30 s) its larger sizes are skipped and printed as "—".
-// --enumeration times the reference enumerations (guard_by_enumeration, modes_by_enumeration,
-// achievable_by_enumeration) instead. --achievable also times modes (𝒥) and achievable (Γ̃) on the
-// fans k = 2…12, the boxes on 1–4 corners and a valley of k = 8…32 walls (below; u = 0, the scenes'
-// force); --only-achievable
-// times those alone.
+// --enumeration times the reference enumeration (guard_by_enumeration) instead of the guard.
+// --achievable also times modes (𝒥) and achievable (Γ̃), each after its enumeration
+// (modes_by_enumeration, achievable_by_enumeration; not run beyond 24 normals), on the fans
+// k = 2…12, the boxes on 1–4 corners and a valley of k = 8…32 walls (below; u = 0, the scenes'
+// force); --only-achievable times those alone.
 #include "rbhd/rbhd.hpp"
 
 #include <chrono>
@@ -28,6 +28,7 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -190,38 +191,56 @@ void guards(const Options& o) {
     }
 }
 
-/// 𝒥 and Γ̃ of one scene in S: "count time" for each, "—" once a smaller size exceeded the budget.
-template <class S> std::pair<std::string, std::string> time_achievable(const Scene& sc, const Options& o, bool& skip_m, bool& skip_a) {
+/// 𝒥 and Γ̃ of one scene in S by the enumerations (`before`) or as they run: the count and time of
+/// each, "—" once a smaller size exceeded the budget.
+struct Timed {
+  std::size_t count = 0;
+  std::string time = "—";
+};
+template <class S> std::pair<Timed, Timed> time_achievable(const Scene& sc, const Options& o, bool before, bool& skip_m, bool& skip_a) {
   const auto m = sc.model.template cast<S>();
-  std::string tm = "—", ta = "—";
+  Timed tm, ta;
+  if (before && sc.model.constraints().normals().size() > 24) {  // 2^k normal sets: minutes
+    tm.time = ta.time = "not run";
+    return {tm, ta};
+  }
   if (!skip_m) {
-    std::size_t count = 0;
-    const double t = seconds([&] { count = (o.enumeration ? modes_by_enumeration(m) : modes(m)).modes.size(); });
-    tm = std::to_string(count) + " " + ms(t) + (t > o.budget ? "!" : "");
+    const double t = seconds([&] { tm.count = (before ? modes_by_enumeration(m) : modes(m)).modes.size(); });
+    tm.time = ms(t) + (t > o.budget ? "!" : "");
     skip_m = t > o.budget;
   }
   if (!skip_a) {
-    std::size_t count = 0;
     const Input<S> in{S(0), Vec<S>()};
-    const double t = seconds([&] { count = (o.enumeration ? achievable_by_enumeration(m, in) : achievable(m, in)).transitions.size(); });
-    ta = std::to_string(count) + " " + ms(t) + (t > o.budget ? "!" : "");
+    const double t = seconds([&] { ta.count = (before ? achievable_by_enumeration(m, in) : achievable(m, in)).transitions.size(); });
+    ta.time = ms(t) + (t > o.budget ? "!" : "");
     skip_a = t > o.budget;
   }
   return {tm, ta};
 }
 
-/// 𝒥 and Γ̃ (the same subset enumeration appears there): the number of modes, resp. pairs, and the time.
+/// 𝒥 and Γ̃ (the same subset enumeration appears there): the number of modes and of pairs, and the
+/// time of the enumeration (before) and of modes / achievable (after), timed one after the other.
 void achievables(const Options& o) {
-  std::printf("\n%-10s %4s %20s %20s %20s %20s\n", "scene", "size", "modes double", "modes rational", "Γ̃ double", "Γ̃ rational");
+  std::printf("\n%-7s %4s %5s %10s %10s %10s %10s %6s %10s %10s %10s %10s\n", "scene", "size", "modes", "d before", "d after",
+              "q before", "q after", "Γ̃", "d before", "d after", "q before", "q after");
   const std::vector<std::pair<std::function<Scene(int, bool)>, std::vector<int>>> families{{fan, {2, 4, 6, 8, 10, 12}}, {box, {1, 2, 3, 4}}, {valley, {8, 16, 24, 32}}};
   for (const auto& [make, sizes] : families) {
-    bool skip[4] = {!o.floating, !o.floating, !o.rational, !o.rational};
+    // [scalar][before][modes, Γ̃]: skipped once over the budget (or not asked for)
+    bool skip[2][2][2] = {{{!o.floating, !o.floating}, {!o.floating, !o.floating}}, {{!o.rational, !o.rational}, {!o.rational, !o.rational}}};
     for (int size : sizes) {
       const Scene sc = make(size, false);
-      const auto [md, ad] = time_achievable<double>(sc, o, skip[0], skip[1]);
-      const auto [mq, aq] = time_achievable<Q>(sc, o, skip[2], skip[3]);
+      Timed t[2][2][2];
+      for (int before : {1, 0}) {
+        std::tie(t[0][before][0], t[0][before][1]) = time_achievable<double>(sc, o, before, skip[0][before][0], skip[0][before][1]);
+        std::tie(t[1][before][0], t[1][before][1]) = time_achievable<Q>(sc, o, before, skip[1][before][0], skip[1][before][1]);
+      }
+      std::size_t nm = 0, na = 0;
+      for (const auto& a : t)
+        for (const auto& b : a) nm = std::max(nm, b[0].count), na = std::max(na, b[1].count);
       const std::string name = sc.name.substr(0, sc.name.find(' '));
-      std::printf("%-10s %4d %20s %20s %20s %20s\n", name.c_str(), size, md.c_str(), mq.c_str(), ad.c_str(), aq.c_str());
+      std::printf("%-7s %4d %5zu %10s %10s %10s %10s %6zu %10s %10s %10s %10s\n", name.c_str(), size, nm, t[0][1][0].time.c_str(),
+                  t[0][0][0].time.c_str(), t[1][1][0].time.c_str(), t[1][0][0].time.c_str(), na, t[0][1][1].time.c_str(),
+                  t[0][0][1].time.c_str(), t[1][1][1].time.c_str(), t[1][0][1].time.c_str());
       std::fflush(stdout);
     }
   }

@@ -90,7 +90,10 @@ template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m) {
     if (!w) w = detail::touching_lp(m, N, false).solve();
     return w;
   };
+  // Every child of N is decided before any is extended, so that an infeasible sibling N ∪ {j} is
+  // known when N ∪ {i, j} comes up, and that set is skipped without an LP.
   const auto visit = [&](const auto& self, Mode N, std::size_t from) -> void {
+    std::vector<std::size_t> extend;
     for (std::size_t j = from; j < normals.size(); ++j) {
       const Mode C = N.with(normals[j]);
       if (std::any_of(infeasible.begin(), infeasible.end(), [&](Mode bad) { return bad.subset_of(C); })) continue;
@@ -101,8 +104,9 @@ template <class S> ModeSet<S> modes(const PolyhedralModel<S>& m) {
       }
       realisable.insert(C.bits());
       feasible.push_back({C, std::move(w->x)});
-      self(self, C, j + 1);
+      extend.push_back(j);
     }
+    for (std::size_t j : extend) self(self, N.with(normals[j]), j + 1);
   };
   if (auto w = witness(Mode())) {
     realisable.insert(0);
