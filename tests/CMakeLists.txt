@@ -24,11 +24,18 @@ target_link_libraries(rbhd_tests PRIVATE rbhd_testing)
 target_compile_options(rbhd_tests PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(rbhd_properties properties.cpp properties_friction.cpp properties_guard.cpp properties_achievable.cpp generators.cpp generators_spatial.cpp)
+add_executable(rbhd_properties properties.cpp properties_friction.cpp properties_guard.cpp generators.cpp generators_spatial.cpp)
 target_link_libraries(rbhd_properties PRIVATE rbhd_testing rapidcheck rapidcheck_gtest)
 target_compile_options(rbhd_properties PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_properties DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=1000 seed=20261213")
+# modes and achievable by search against the enumeration they replace (issue 15): each case runs the
+# exponential reference in rational, so these take fewer cases than the properties above.
+add_executable(rbhd_properties_search properties_achievable.cpp generators.cpp generators_spatial.cpp)
+target_link_libraries(rbhd_properties_search PRIVATE rbhd_testing rapidcheck rapidcheck_gtest)
+target_compile_options(rbhd_properties_search PRIVATE ${RBHD_WARNINGS})
+gtest_discover_tests(rbhd_properties_search DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=100 seed=20261213")
 
 add_executable(rbhd_io_tests test_io.cpp fuzz_io.cpp test_simulate_models.cpp test_trend.cpp test_guard_search.cpp
   test_points.cpp test_drawing.cpp test_figure.cpp)
