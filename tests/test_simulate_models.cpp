@@ -251,6 +251,26 @@ TYPED_TEST(SimulateBodies, BarTiltedAtEveryTolerance) {
   }
 }
 
+// The cube of the scenario cube_edge_3d in mp50 at loose tolerances (15 steps): its stick-to-slip of BLx
+// lies in the step of BR's impact, 2 ms before it. The look-ahead that decides a force event was the
+// end of that step whenever the projection alone put the crossing below −η at the event, i.e. past
+// the impact: the guard then refused a state outside D (state_not_in_domain, a_BR = −0.0198). There
+// the look-ahead is now the event's own projected state (proofs/simulate_method.md (c)).
+TEST(SimulateLookAhead, ProjectedCrossingBelowEtaLooksAheadAtTheEventItself) {
+  const std::vector<std::string> expected{"{}>{BL,BLx,BLz}", "{BL,BLx,BLz}>{BL,BLz}", "{BL,BLz}>{BR,BRz}",
+                                          "{BR,BRz}>{BL,BLz,BR,BRz}", "{BL,BLz,BR,BRz}>{BL,BLx,BLz,BR,BRx,BRz}"};
+  const State<mp50> x0{vs<mp50>({mp50(0), v<mp50>("0.5"), mp50(0), v<mp50>("0.7")}), vs<mp50>({mp50(1), mp50(0), v<mp50>("0.5"), mp50(0)})};
+  const mp50 t_stick = v<mp50>("0.39872272325122187790332892220957189266");  // the scenario's mp100 answer
+  for (const char* tol : {"1e-15", "1e-18"}) {
+    SimulationOptions<mp50> o;
+    o.tol = v<mp50>(tol);
+    const auto r = run<mp50>("cube_edge_3d.json", {}, x0, {}, v<mp50>("0.6"), o);
+    ASSERT_EQ(r.status, SimulationStatus::reached_time) << "tol " << tol << ": " << r.message;
+    EXPECT_EQ(sequence("cube_edge_3d.json", r), expected) << "tol " << tol;
+    EXPECT_LE(abs_value(mp50(r.events[1].t - t_stick)), mp50(1000) * o.tol) << "tol " << tol;
+  }
+}
+
 /// The impact times of a rocking block (half-width w, half-height h) released at rest on L at tilt θ₀, at
 /// the default tolerance.
 template <class S> Simulation<S> rock(const char* w, const char* h, const char* theta0, const S& until) {

@@ -233,8 +233,13 @@ template <Model Mdl> class Execution {
       ahead.emplace(on_manifold(b.t));
       const S gb = crossing(*ahead) + eta;
       if (gb < S(0)) {
-        const S pe = crossing(on_manifold(te)) + eta;
+        // Where the projection alone already puts it below −η at te, te itself is the look-ahead:
+        // the end of the piece may lie past another watch's crossing (test
+        // SimulateLookAhead.ProjectedCrossingBelowEtaLooksAheadAtTheEventItself).
+        const auto at_te = on_manifold(te);
+        const S pe = crossing(at_te) + eta;
         if (pe > S(0)) ahead.emplace(on_manifold(locate([&](const S& t) { return S(crossing(on_manifold(t)) + eta); }, te, b.t, pe, gb)));
+        else ahead.emplace(at_te);
       }
     }
     if (c.cause == EventCause::impact) {
