@@ -97,43 +97,6 @@ template <class S> class CompensatedDormandPrince {
     }
   }
 
-  /// The dense output in a wider type W, for a second-order system x = (q, qd) with q' = qd (the
-  /// executions' state): the velocity stages qd_j = qd + h Σ_m a_jm q̈_m are rebuilt in W from the
-  /// accelerations, so the position stages (the q-part of k_j) carry no rounding of S; x(θ) is then
-  /// hi + lo + h Σ b_i(θ) k_i in W. Used to refine a root whose condition exceeds 1/ε of S.
-  template <class W> void calc_state_wide(const W& t, std::vector<W>& x) const {
-    const std::size_t n = hi_old_.size() / 2;
-    const W h = W(h_), theta = (t - W(t_old_)) / h;
-    const W tm1 = theta - W(1), th2 = theta * theta;
-    const W A = th2 * (W(3) - W(2) * theta), B = th2 * tm1, C = th2 * tm1 * tm1, D = theta * tm1 * tm1;
-    const W X1 = W(5) * (W(2558722523LL) - W(31403016) * theta) / W(11282082432LL);
-    const W X3 = W(100) * (W(882725551) - W(15701508) * theta) / W(32700410799LL);
-    const W X4 = W(25) * (W(443332067) - W(31403016) * theta) / W(1880347072LL);
-    const W X5 = W(32805) * (W(23143187) - W(3489224) * theta) / W(199316789632LL);
-    const W X6 = W(55) * (W(29972135) - W(7076736) * theta) / W(822651844);
-    const W X7 = W(10) * (W(7414447) - W(829305) * theta) / W(29380423);
-    const W c[7] = {W(35) / W(384), W(0), W(500) / W(1113), W(125) / W(192), W(-2187) / W(6784), W(11) / W(84), W(0)};
-    const W b[7] = {A * c[0] - C * X1 + D, W(0), A * c[2] + C * X3, A * c[3] - C * X4, A * c[4] + C * X5, A * c[5] - C * X6, B + C * X7};
-    const W a[7][6] = {{}, {W(1) / W(5)}, {W(3) / W(40), W(9) / W(40)}, {W(44) / W(45), W(-56) / W(15), W(32) / W(9)},
-                       {W(19372) / W(6561), W(-25360) / W(2187), W(64448) / W(6561), W(-212) / W(729)},
-                       {W(9017) / W(3168), W(-355) / W(33), W(46732) / W(5247), W(49) / W(176), W(-5103) / W(18656)},
-                       {c[0], c[1], c[2], c[3], c[4], c[5]}};
-    x.resize(2 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t v = i + n;
-      const W qd0 = W(hi_old_[v]) + W(lo_old_[v]);
-      W dq = W(0), dqd = W(0);
-      for (int j = 0; j < 7; ++j) {
-        W s = W(0);
-        for (int m = 0; m < j; ++m) s += a[j][m] * W(kold_[m][v]);
-        dq += b[j] * (qd0 + h * s);  // k_j's q-part: the velocity of stage j
-        dqd += b[j] * W(kold_[j][v]);
-      }
-      x[i] = W(hi_old_[i]) + W(lo_old_[i]) + h * dq;
-      x[v] = qd0 + h * dqd;
-    }
-  }
-
   /// hi + lo rounded: hi (the pair is kept normalised, |lo| ≤ ulp(hi)/2).
   const state_type& current_state() const { return hi_; }
   const S& current_time() const { return t_; }
