@@ -271,6 +271,26 @@ TEST(SimulateLookAhead, ProjectedCrossingBelowEtaLooksAheadAtTheEventItself) {
   }
 }
 
+// The same cube at tolerances between mp50's loosest and tightest: BLx, released at its stick-to-slip,
+// starts to slide with the tie's residual rate s·(A q̈ + Ȧ qd) = −4e-22 (at tol 1e-22) against its slip,
+// and the dense output's error (about tol) put its slip velocity 5e-29 below zero at once. The run
+// stopped with step_failure ("crosses zero at once"); a watch that starts at zero is now read against
+// the run's tolerance until it has left zero (proofs/simulate_method.md (i)).
+TEST(SimulateStart, ASlipThatBeginsWithATiedRateIsNotACrossingAtOnce) {
+  const std::vector<std::string> expected{"{}>{BL,BLx,BLz}", "{BL,BLx,BLz}>{BL,BLz}", "{BL,BLz}>{BR,BRz}",
+                                          "{BR,BRz}>{BL,BLz,BR,BRz}", "{BL,BLz,BR,BRz}>{BL,BLx,BLz,BR,BRx,BRz}"};
+  const State<mp50> x0{vs<mp50>({mp50(0), v<mp50>("0.5"), mp50(0), v<mp50>("0.7")}), vs<mp50>({mp50(1), mp50(0), v<mp50>("0.5"), mp50(0)})};
+  const mp50 t_stick = v<mp50>("0.39872272325122187790332892220957189266");  // the scenario's mp100 answer
+  for (const char* tol : {"1e-22", "1e-26", "1e-30"}) {
+    SimulationOptions<mp50> o;
+    o.tol = v<mp50>(tol);
+    const auto r = run<mp50>("cube_edge_3d.json", {}, x0, {}, v<mp50>("0.6"), o);
+    ASSERT_EQ(r.status, SimulationStatus::reached_time) << "tol " << tol << ": " << r.message;
+    EXPECT_EQ(sequence("cube_edge_3d.json", r), expected) << "tol " << tol;
+    EXPECT_LE(abs_value(mp50(r.events[1].t - t_stick)), mp50(1000) * o.tol) << "tol " << tol;
+  }
+}
+
 /// The impact times of a rocking block (half-width w, half-height h) released at rest on L at tilt θ₀, at
 /// the default tolerance.
 template <class S> Simulation<S> rock(const char* w, const char* h, const char* theta0, const S& until) {

@@ -144,6 +144,19 @@ template <Model Mdl> class Execution {
     if (o_.max_step > S(0) && o_.max_step < dt) dt = o_.max_step;
     stepper->initialize(join(r_.x), r_.t, S(dt / S(16)));
     Probe<S> start = probe_at(r_.t, r_.x, w);
+    // A gap or slip velocity that starts the arc at zero within the run's tolerance (a row just
+    // released: its value and rate are the residuals of a tie) is read against that tolerance until
+    // it has clearly left zero: the dense output's own error must not read as a crossing at once
+    // (proofs/simulate_method.md (i); test SimulateStart.ASlipThatBeginsWithATiedRateIsNotACrossingAtOnce).
+    const S widen = std::max(S(1), S(S(16) * o_.tol / Tolerance<S>::relative()));
+    std::vector<bool> unarmed(w.size(), false);
+    for (std::size_t i = 0; i < w.size(); ++i) unarmed[i] = has_derivative(w[i]) && abs_value(start.g[i]) <= start.zero[i] * widen;
+    const auto read = [&](Probe<S> p) {
+      for (std::size_t i = 0; i < w.size(); ++i)
+        if (unarmed[i]) p.zero[i] *= widen;
+      return p;
+    };
+    start = read(std::move(start));
     S next_output = r_.t;
     while (true) {
       RBHD_THROW_UNLESS(r_.stats.steps < o_.max_steps, "step_failure",
@@ -156,7 +169,7 @@ template <Model Mdl> class Execution {
         stepper->calc_state(t, y);
         return split(y);
       };
-      const auto at = [&](const S& t) { return probe_at(t, dense(t), w); };
+      const auto at = [&](const S& t) { return read(probe_at(t, dense(t), w)); };
       // The pieces of [ta, tb]: a sign change or a hidden minimum in the earliest piece is the event.
       std::optional<Found<S>> found;
       Probe<S> a = start, b = start;
@@ -178,6 +191,7 @@ template <Model Mdl> class Execution {
         event(*found, dense(found->t), w, b, dense);
         return;
       }
+      for (std::size_t i = 0; i < w.size(); ++i) unarmed[i] = unarmed[i] && !(b.g[i] > b.zero[i]);
       record_until(next_output, tb, dense);
       r_.arcs.back().t1 = tb;
       if (!(tb < until_)) {
@@ -202,7 +216,7 @@ template <Model Mdl> class Execution {
       }
       r_.t = tb;  // the state reached so far survives a later stop
       r_.x = x;
-      start = probe_at(tb, x, w);
+      start = read(probe_at(tb, x, w));
       report_progress();
     }
   }

@@ -18,8 +18,11 @@
 namespace rbhd::detail {
 
 /// A root of f in [a, b], f(a) > 0 ≥ f(b), to the scalar's precision; returns the end before it.
+/// A bracket of no length (a piece or a look-ahead at the resolution of t) is its own root: TOMS 748
+/// refuses a ≥ b.
 template <class S, class F> S locate(F&& f, const S& a, const S& b, const S& fa, const S& fb) {
   using boost::math::tools::eps_tolerance;
+  if (!(a < b)) return a;
   std::uintmax_t iterations = 200;
   const auto bracket =
       boost::math::tools::toms748_solve(f, a, b, fa, fb, eps_tolerance<S>(std::numeric_limits<S>::digits - 2), iterations);
