@@ -88,7 +88,18 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/scenarios_embedded.cpp
   DEPENDS ${rbhd_scenario_files} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake VERBATIM)
 add_executable(rbhd_cli src/cli/main.cpp src/cli/text.cpp src/cli/compare_text.cpp src/cli/explain_text.cpp src/cli/scenarios.cpp ${CMAKE_CURRENT_BINARY_DIR}/scenarios_embedded.cpp)
 set_target_properties(rbhd_cli PROPERTIES OUTPUT_NAME rbhd)
-target_link_libraries(rbhd_cli PRIVATE rbhd_io CLI11::CLI11)
+# Start-up (docs/platform.md §10): the dynamic loader looks each of the C++ library's own ~1,800 symbol
+# references up in the order of DT_NEEDED, and the link would name libsimdjson first; naming the C++
+# library (the compiler's first implicit library: stdc++, or c++ for libc++) ahead of it saves each of
+# those lookups a visit to libsimdjson (75,000 of the 2.65 million instructions of `rbhd check`).
+set(rbhd_cxx_library "")
+if(CMAKE_CXX_IMPLICIT_LINK_LIBRARIES)
+  list(GET CMAKE_CXX_IMPLICIT_LINK_LIBRARIES 0 rbhd_cxx_library)
+  if(NOT rbhd_cxx_library MATCHES "^(stdc\\+\\+|c\\+\\+)$")
+    set(rbhd_cxx_library "")
+  endif()
+endif()
+target_link_libraries(rbhd_cli PRIVATE ${rbhd_cxx_library} rbhd_io CLI11::CLI11)
 target_include_directories(rbhd_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(rbhd_cli PRIVATE ${RBHD_WARNINGS})
 

@@ -135,6 +135,12 @@ rbhd_cli_test(check_valid "check ${PROJECT_SOURCE_DIR}/examples/models/bar.json"
 rbhd_cli_test(check_warning "check ${golden}/annulus_nobox.json" "-DSTDOUT_MATCH=^valid\n  warning: the model is nonlinear and has no configuration_box")
 rbhd_cli_test(check_invalid "check ${golden}/not_spd.json" -DEXPECT_RC=2
               "-DSTDOUT_MATCH=^invalid\n  model_invalid: the mass matrix M\\(q\\) is not positive definite: pivot 2 .* at q = \\(-2, -1\\) \\(and at 3 more sample points\\)\n$")
+# Boost.Math's constants are initialised on first use, not before main (docs/platform.md §10): pi read in
+# mp50 and mp100 must still be pi to every digit printed.
+rbhd_cli_test(pi_mp50 "flow ${golden}/ball_pi.json --mode {} --q 0,1 --qd 0,0 --scalar mp50"
+              "-DSTDOUT_MATCH=^q̈ = \\(0, -3\\.1415926535897932384626433832795028841971693993751\\)\n")
+rbhd_cli_test(pi_mp100 "flow ${golden}/ball_pi.json --mode {} --q 0,1 --qd 0,0 --scalar mp100"
+              "-DSTDOUT_MATCH=^q̈ = \\(0, -3\\.141592653589793238462643383279502884197169399375105820974944592307816406286208998628034825342117068\\)\n")
 rbhd_cli_test(param_overflow "guard ${PROJECT_SOURCE_DIR}/examples/models/bar.json --mode {} --q 0,1,0 --qd 0,0,0 --param g=1e400" -DEXPECT_RC=2
               "-DSTDERR_MATCH=not_a_number: .*parameters.g")
 rbhd_cli_test(scalar_auto "modes ${chapter}" "-DSTDOUT_MATCH=\\(9 modes, exact, in rational\\)")

@@ -8,6 +8,7 @@
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/multiprecision/cpp_int.hpp>
 #include <boost/math/special_functions/detail/unchecked_factorial.hpp>
+#include <boost/math/constants/constants.hpp>
 #include <Eigen/Core>
 #include <boost/multiprecision/eigen.hpp>
 
@@ -36,6 +37,23 @@ RBHD_LAZY_FACTORIALS(boost::multiprecision::cpp_bin_float_50)
 RBHD_LAZY_FACTORIALS(boost::multiprecision::cpp_bin_float_100)
 #undef RBHD_LAZY_FACTORIALS
 }  // namespace boost::math
+
+// docs/platform.md pitfall 10: the same for Boost.Math's constants (pi, e, …): each one a floating scalar
+// is instantiated for is parsed from its decimal string before main (about 90,000 instructions and a
+// dozen pages of code, in every run). The value is again a function-local static (get_from_string,
+// get_from_compute), initialised on first use and thread-safely, so the eager initialisers are left out.
+namespace boost::math::constants::detail {
+#define RBHD_LAZY_CONSTANTS(T)                                                 \
+  template <const T& (*F)()> struct constant_initializer<T, F> {               \
+    static void force_instantiate() {}                                         \
+  };                                                                           \
+  template <int N, const T& (*F)()> struct constant_initializer2<T, N, F> {    \
+    static void force_instantiate() {}                                         \
+  };
+RBHD_LAZY_CONSTANTS(boost::multiprecision::cpp_bin_float_50)
+RBHD_LAZY_CONSTANTS(boost::multiprecision::cpp_bin_float_100)
+#undef RBHD_LAZY_CONSTANTS
+}  // namespace boost::math::constants::detail
 
 namespace rbhd {
 
