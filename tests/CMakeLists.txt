@@ -135,6 +135,10 @@ rbhd_cli_test(check_valid "check ${PROJECT_SOURCE_DIR}/examples/models/bar.json"
 rbhd_cli_test(check_warning "check ${golden}/annulus_nobox.json" "-DSTDOUT_MATCH=^valid\n  warning: the model is nonlinear and has no configuration_box")
 rbhd_cli_test(check_invalid "check ${golden}/not_spd.json" -DEXPECT_RC=2
               "-DSTDOUT_MATCH=^invalid\n  model_invalid: the mass matrix M\\(q\\) is not positive definite: pivot 2 .* at q = \\(-2, -1\\) \\(and at 3 more sample points\\)\n$")
+# Without a command first, every command is listed (by name and description only, src/cli/main.cpp),
+# and one the line names is set up in full: `--help check` prints check's options.
+rbhd_cli_test(help "--help" "-DSTDOUT_MATCH=Subcommands:\n  modes .*\n  transitions .*\n  check .*\n  query .*\n  achievable .*\n  domain .*\n  flow .*\n  guard .*\n  reset .*\n  simulate .*\n  compare .*\n  figure .*\n  scenarios ")
+rbhd_cli_test(help_named "--help check" "-DSTDOUT_MATCH=Usage: .* check \\[OPTIONS\\] model\n.*  --scalar .*  --json ")
 # Boost.Math's constants are initialised on first use, not before main (docs/platform.md §10): pi read in
 # mp50 and mp100 must still be pi to every digit printed.
 rbhd_cli_test(pi_mp50 "flow ${golden}/ball_pi.json --mode {} --q 0,1 --qd 0,0 --scalar mp50"

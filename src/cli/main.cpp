@@ -14,6 +14,7 @@
 #include <unistd.h>
 #include <iostream>
 #include <sstream>
+#include <string_view>
 
 using json = nlohmann::json;
 
@@ -56,12 +57,22 @@ int main(int argc, char** argv) {
     c->add_option("--t", t, "time");
   };
   // Only the command asked for is set up (most of a short run's start-up would otherwise be CLI11
-  // building all twelve); every one for --help, a misspelt command or none.
+  // building all thirteen). Without one first (--help, a misspelt command or none), every command is
+  // listed by name and description, which is all the top-level help shows, and set up in full only if
+  // the line names it, since CLI11 may then select it (`rbhd --help check` prints check's help).
   const std::string first = argc > 1 ? argv[1] : "";
   static const char* const commands[] = {"modes", "transitions", "check", "query", "achievable", "domain", "flow", "guard",
                                          "reset", "simulate", "compare", "scenarios", "figure"};
   const bool known = std::find(std::begin(commands), std::end(commands), first) != std::end(commands);
-  const auto want = [&](const char* name) { return !known || first == name; };
+  const auto want = [&](const char* name) {
+    return known ? first == name : std::find(argv + 1, argv + argc, std::string_view(name)) != argv + argc;
+  };
+  // The subcommand to set up, or nullptr: not asked for, or only listed.
+  const auto command = [&](const char* name, const std::string& what) -> CLI::App* {
+    if (known && first != name) return nullptr;
+    CLI::App* c = app.add_subcommand(name, what);
+    return want(name) ? c : nullptr;
+  };
   // What each command answers, with an example (docs/protocol.md §3).
   const std::pair<const char*, const char*> whole[] = {
       {"modes", "the modes 𝒥 (1): the sets of constraints that can be active at once, each with a witness q, and a "
@@ -72,11 +83,10 @@ int main(int argc, char** argv) {
       {"query", "answers JSON-lines requests from stdin, one answer line per request line (docs/protocol.md §4).\n"
                 "  e.g. echo '{\"op\":\"modes\"}' | rbhd query examples/models/chapter.json"}};
   for (const auto& [name, what] : whole)
-    if (want(name)) common(app.add_subcommand(name, what));
+    if (auto* c = command(name, what)) common(c);
   if (want("modes")) app.get_subcommand("modes")->add_flag("--explain", explain, "read each excluded set's Farkas certificate as a sentence");
-  if (want("achievable")) {
-    auto* ach = app.add_subcommand("achievable", "Γ̃: the transitions of Γ some state takes under the input u, each with a "
-                                                 "witness state.\n  e.g. rbhd achievable examples/models/chapter.json --u 0,-10");
+  if (auto* ach = command("achievable", "Γ̃: the transitions of Γ some state takes under the input u, each with a "
+                                     "witness state.\n  e.g. rbhd achievable examples/models/chapter.json --u 0,-10")) {
     common(ach), input(ach);
     ach->add_flag("--why", why, "for each pair of Γ outside Γ̃: the conditions no state meets, with their Farkas certificate");
   }
@@ -90,16 +100,15 @@ int main(int argc, char** argv) {
       {"guard", "the guard (5)-(8): the modes the state goes to from mode I, impulsive or not, with P̂ or λ.\n"
                 "  e.g. rbhd guard examples/models/chapter.json --mode 1 --q -1,1 --qd -5,0"}};
   for (const auto& [name, what] : at_state) {
-    if (!want(name)) continue;
-    auto* c = app.add_subcommand(name, what);
+    auto* c = command(name, what);
+    if (!c) continue;
     common(c), state(c), c->add_option("--mode", mode, mode_help)->required();
     if (std::string(name) != "domain") input(c);
     if (std::string(name) != "flow")
       c->add_flag("--explain", explain, "every condition with its value and equation (guard: every candidate of the scope)");
   }
-  if (want("reset")) {
-    auto* rst = app.add_subcommand("reset", "the reset R_{I,J} (9): the post-impact velocity qd⁺ and the impulse P̂ into mode "
-                                            "J.\n  e.g. rbhd reset examples/models/chapter.json --from 1 --to 4 --q -1,1 --qd -5,0");
+  if (auto* rst = command("reset", "the reset R_{I,J} (9): the post-impact velocity qd⁺ and the impulse P̂ into mode "
+                                   "J.\n  e.g. rbhd reset examples/models/chapter.json --from 1 --to 4 --q -1,1 --qd -5,0")) {
     common(rst), state(rst);
     rst->add_option("--from", from, std::string("the mode before the impact; ") + mode_help)->required();
     rst->add_option("--to", to, "the mode after it, as --from")->required();
@@ -109,10 +118,9 @@ int main(int argc, char** argv) {
   std::string until, tol, max_step, output_step, csv, svg, zeno;
   std::size_t max_events = 0;
   bool progress = false;
-  if (want("simulate")) {
-    auto* sim = app.add_subcommand("simulate", "the hybrid execution from (mode, q, qd) until --until: its events, arcs and final "
-                                               "state.\n  e.g. rbhd simulate examples/models/chapter.json --mode {} --q 0,0 --qd 1,0 "
-                                               "--u 0,-10 --until 20");
+  if (auto* sim = command("simulate", "the hybrid execution from (mode, q, qd) until --until: its events, arcs and final "
+                                      "state.\n  e.g. rbhd simulate examples/models/chapter.json --mode {} --q 0,0 --qd 1,0 "
+                                      "--u 0,-10 --until 20")) {
     common(sim), state(sim), input(sim);
     sim->add_option("--mode", mode, std::string("the initial mode: ") + mode_help)->required();
     sim->add_option("--until", until, "final time")->required();
@@ -127,10 +135,9 @@ int main(int argc, char** argv) {
     sim->add_option("--svg", svg, "draw the execution to this SVG file");
   }
   std::string candidate, gap_tol, vel_tol, compare_tol;
-  if (want("compare")) {
-    auto* cmp = app.add_subcommand("compare", "another simulator's trajectory (CSV) against rbhd's execution from its first state: "
-                                              "events matched, state error, penetration, energy; exit 1 if they differ.\n"
-                                              "  e.g. rbhd compare examples/models/ball.json ball.csv");
+  if (auto* cmp = command("compare", "another simulator's trajectory (CSV) against rbhd's execution from its first state: "
+                                     "events matched, state error, penetration, energy; exit 1 if they differ.\n"
+                                     "  e.g. rbhd compare examples/models/ball.json ball.csv")) {
     common(cmp);
     cmp->add_option("candidate", candidate, "the candidate trajectory: CSV with columns t, q_<coordinate>…, qd_<coordinate>…")->required();
     cmp->add_option("--mode", mode, "the candidate's first mode (default: read from its first row); one word: BL,BLt")
@@ -142,11 +149,10 @@ int main(int argc, char** argv) {
     cmp->add_option("--svg", svg, "draw the reference and the candidate overlaid to this SVG file");
   }
   std::string figure_kind;
-  if (want("figure")) {
-    auto* fig = app.add_subcommand("figure", "for a planar polyhedral model: the plane of velocities qd⁻ (velocity) or of inputs u at "
-                                             "rest (input) cut into the cones where the guard (5) of mode I at q has one answer, which "
-                                             "qd⁻ (u) go to which mode; exact, in rational.\n  e.g. rbhd figure examples/models/chapter.json "
-                                             "velocity --mode 0 --q -1,1 --svg corner.svg");
+  if (auto* fig = command("figure", "for a planar polyhedral model: the plane of velocities qd⁻ (velocity) or of inputs u at "
+                                    "rest (input) cut into the cones where the guard (5) of mode I at q has one answer, which "
+                                    "qd⁻ (u) go to which mode; exact, in rational.\n  e.g. rbhd figure examples/models/chapter.json "
+                                    "velocity --mode 0 --q -1,1 --svg corner.svg")) {
     fig->add_option("model", model_path, "model file (JSON)")->required();
     fig->add_option("kind", figure_kind, "velocity (the plane of qd⁻) or input (the plane of u, with qd = 0)")
         ->required()->check(CLI::IsMember({"velocity", "input"}));
@@ -160,9 +166,8 @@ int main(int argc, char** argv) {
   }
   std::string scenario_action;
   std::vector<std::string> scenario_args;
-  if (want("scenarios")) {
-    auto* scen = app.add_subcommand("scenarios", "the reference scenario suite (no model): list [--json], export DIR, check [NAME…]; "
-                                                "check re-runs each and exits 1 if one is not reproduced.\n  e.g. rbhd scenarios list");
+  if (auto* scen = command("scenarios", "the reference scenario suite (no model): list [--json], export DIR, check [NAME…]; "
+                                       "check re-runs each and exits 1 if one is not reproduced.\n  e.g. rbhd scenarios list")) {
     scen->add_option("action", scenario_action, "list, export or check")->required()->check(CLI::IsMember({"list", "export", "check"}));
     scen->add_option("args", scenario_args, "export: the directory; check: scenario names (default all)");
     scen->add_flag("--json", as_json, "list as JSON");
