@@ -39,7 +39,7 @@ RBHD_LAZY_FACTORIALS(boost::multiprecision::cpp_bin_float_100)
 }  // namespace boost::math
 
 // docs/platform.md pitfall 10: the same for Boost.Math's constants (pi, e, …): each one a floating scalar
-// is instantiated for is parsed from its decimal string before main (about 90,000 instructions and a
+// is instantiated for is parsed from its decimal string before main (about 87,000 instructions and a
 // dozen pages of code, in every run). The value is again a function-local static (get_from_string,
 // get_from_compute), initialised on first use and thread-safely, so the eager initialisers are left out.
 namespace boost::math::constants::detail {
