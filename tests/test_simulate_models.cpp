@@ -291,6 +291,32 @@ TEST(SimulateStart, ASlipThatBeginsWithATiedRateIsNotACrossingAtOnce) {
   }
 }
 
+// A scene of the battery (box#65: h = 0.1, μ = 0.5, w = 0.5) in mp50 at tol 1e-20 and 1e-30: at BLt's
+// slip-to-stick the slip was zeroed before settle projected q onto {BL} (the drift of mp50 runs is
+// tol), which left A_BLt qd = 1.7e-43; the guard read it as sliding on, and the run crept on by 1e-44 s
+// per arc (a run that did not end in 120 s). Now q is projected first.
+TEST(SimulateStart, ASlipThatSticksIsZeroedOnTheManifold) {
+  const ModelSpec spec = load_model(model_path("box.json"), {{"h", "0.1"}, {"mu", "0.5"}, {"w", "0.5"}});
+  ASSERT_FALSE(spec.polyhedral());  // the box turns: its gaps are nonlinear
+  const State<mp50> x0{vs<mp50>({v<mp50>("0.0222"), v<mp50>("0.3621"), v<mp50>("0.4884")}),
+                       vs<mp50>({v<mp50>("0.9119"), mp50(0), v<mp50>("0.6065")})};
+  const std::vector<std::string> expected{"{}>{BL}", "{BL}>{BL,BLt}", "{BL,BLt}>{BL}", "{BL}>{BL,BLt,BR,BRt}"};
+  // The default tolerance's times (1e-47), which double reproduces to 1e-15.
+  const auto reference = simulate(ExpressionModel<mp50>(spec), Mode(), x0, {}, v<mp50>("0.3"));
+  ASSERT_EQ(reference.status, SimulationStatus::reached_time) << reference.message;
+  for (const char* tol : {"1e-20", "1e-30"}) {
+    SimulationOptions<mp50> o;
+    o.tol = v<mp50>(tol);
+    const auto r = simulate(ExpressionModel<mp50>(spec), Mode(), x0, {}, v<mp50>("0.3"), o);
+    ASSERT_EQ(r.status, SimulationStatus::reached_time) << "tol " << tol << ": " << r.message;
+    std::vector<std::string> seq;
+    for (const auto& e : r.events) seq.push_back(spec.K.label(e.from) + ">" + spec.K.label(e.to));
+    EXPECT_EQ(seq, expected) << "tol " << tol;
+    for (std::size_t i = 0; i < r.events.size() && i < reference.events.size(); ++i)
+      EXPECT_LE(abs_value(mp50(r.events[i].t - reference.events[i].t)), mp50(1000) * o.tol) << "tol " << tol << ", event " << i;
+  }
+}
+
 /// The impact times of a rocking block (half-width w, half-height h) released at rest on L at tilt θ₀, at
 /// the default tolerance.
 template <class S> Simulation<S> rock(const char* w, const char* h, const char* theta0, const S& until) {
@@ -366,6 +392,27 @@ TYPED_TEST(SimulateBodies, PendulumOnTheWallToTheLastDigit) {
   ASSERT_EQ(sequence("pendulum_wall.json", r), (std::vector<std::string>{"{}>{wall}", "{wall}>{}"}));
   const char* t1 = "0.757337454424024967059181969862115327079213892704448309";
   expect_times("pendulum", r, {t1, t1}, 2, std::is_same_v<S, double> ? "3e-14" : "1e-45");
+}
+
+// The double pendulum's tip hits the wall x = 6/5 after a nonlinear free flight, then leaves it at
+// once. References: proofs/scripts/double_pendulum_ode.py (mpmath's Taylor method at 66 digits; 40 and
+// 80 digits agree). In double the long swing from rest at θ = (−0.6, −1.0), 1.12 s (about 2,700 steps):
+// measured 1.47e-14 (until 2) and 3.1e-15 (until 2.5; the error depends on the step sequence), bound
+// 5e-14. In mp50 (whose steps at 1e-47 cost a minute per second of swing) the short one from θ = (0.3,
+// 0.9), θ̇ = (1, 1), 0.092 s, a sticking impact: measured 4.3e-47, bound 1e-45 (the long swing in mp50:
+// 4.4e-47, measured once, 111 s).
+TYPED_TEST(SimulateBodies, DoublePendulumTipOnTheWall) {
+  using S = TypeParam;
+  const bool is_double = std::is_same_v<S, double>;
+  const State<S> x0 = is_double ? State<S>{vs<S>({v<S>("-0.6"), v<S>("-1.0")}), vs<S>({S(0), S(0)})}
+                                : State<S>{vs<S>({v<S>("0.3"), v<S>("0.9")}), vs<S>({S(1), S(1)})};
+  const auto r = run<S>("double_pendulum_wall.json", {}, x0, {}, is_double ? S(2) : v<S>("0.15"));
+  ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
+  const std::vector<std::string> long_swing{"{}>{wall}", "{wall}>{}"}, short_swing{"{}>{wall,wall_t}", "{wall,wall_t}>{}"};
+  ASSERT_EQ(sequence("double_pendulum_wall.json", r), is_double ? long_swing : short_swing);
+  const char* t1 = is_double ? "1.116456616960059006816198178868543236795547440707091"
+                             : "0.09157090463030365286218990808481289265317963876462627";
+  expect_times("double_pendulum", r, {t1, t1}, 2, is_double ? "5e-14" : "1e-45");
 }
 
 // Convergence on a constrained nonlinear arc (rocking about L): the error of the second impact time

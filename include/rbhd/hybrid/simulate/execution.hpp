@@ -144,13 +144,14 @@ template <Model Mdl> class Execution {
     if (o_.max_step > S(0) && o_.max_step < dt) dt = o_.max_step;
     stepper->initialize(join(r_.x), r_.t, S(dt / S(16)));
     Probe<S> start = probe_at(r_.t, r_.x, w);
-    // A gap or slip velocity that starts the arc at zero within the run's tolerance (a row just
-    // released: its value and rate are the residuals of a tie) is read against that tolerance until
-    // it has clearly left zero: the dense output's own error must not read as a crossing at once
-    // (proofs/simulate_method.md (i); test SimulateStart.ASlipThatBeginsWithATiedRateIsNotACrossingAtOnce).
+    // A slip velocity that starts the arc at zero within the run's tolerance (a row just released by
+    // a stick-to-slip: its value and rate are the residuals of a tie) is read against that tolerance
+    // until it has clearly left zero: the dense output's own error must not read as a crossing at
+    // once (proofs/simulate_method.md (i); test SimulateStart.ASlipThatBeginsWithATiedRateIsNotACrossingAtOnce).
+    // Gaps keep the scalar's zero: near a Zeno limit at a loose tol their impacts are that small.
     const S widen = std::max(S(1), S(S(16) * o_.tol / Tolerance<S>::relative()));
     std::vector<bool> unarmed(w.size(), false);
-    for (std::size_t i = 0; i < w.size(); ++i) unarmed[i] = has_derivative(w[i]) && abs_value(start.g[i]) <= start.zero[i] * widen;
+    for (std::size_t i = 0; i < w.size(); ++i) unarmed[i] = w[i].cause == EventCause::slip_to_stick && abs_value(start.g[i]) <= start.zero[i] * widen;
     const auto read = [&](Probe<S> p) {
       for (std::size_t i = 0; i < w.size(); ++i)
         if (unarmed[i]) p.zero[i] *= widen;
@@ -181,7 +182,9 @@ template <Model Mdl> class Execution {
       if (found) {
         // An arc that ends where it began, again and again: the guard keeps the mode while its flow
         // crosses a watch at once. Bounded like a chain, so a run never spins at one instant.
-        stalls_ = found->t == r_.arcs.back().t0 ? stalls_ + 1 : 0;
+        // "Where it began": within the rounding of t, 2¹⁰ε (1 + |t|).
+        const S t0 = r_.arcs.back().t0;
+        stalls_ = !(found->t - t0 > Tolerance<S>::absolute(S(S(1) + abs_value(t0)))) ? stalls_ + 1 : 0;
         if (stalls_ > 1 && !instants_.empty() && !(instants_.back() < found->t) && unresolved_impacts()) return;
         RBHD_THROW_UNLESS(stalls_ <= 2 * K_.size() + 2, "step_failure",
                           "at t = " << to_string(found->t) << " the guard keeps mode " << K_.label(r_.mode) << " while its flow's "
@@ -267,6 +270,10 @@ template <Model Mdl> class Execution {
           snapped = snapped.with(w[i].constraint);
       project_.position(te, input(te), x, snapped);
     } else if (c.cause == EventCause::slip_to_stick) {
+      // q onto I's manifold first: settle's projection onto I would otherwise move q after the slip
+      // was zeroed and leave A_i qd at the drift's size (1.7e-43 in mp50 at tol 1e-30), which the
+      // guard reads as still sliding (test SimulateStart.ASlipThatSticksIsZeroedOnTheManifold).
+      project_.position(te, input(te), x, r_.mode);
       project_.velocity(te, input(te), x, r_.mode.with(c.constraint));
     }
     r_.t = te;
