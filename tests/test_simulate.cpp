@@ -4,6 +4,7 @@
 #include "simulating.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace rbhd::testing {
 namespace {
@@ -133,6 +134,28 @@ TYPED_TEST(SimulateChapter, GrazingIsNotMissed) {
     // The gap is negative for 2√(2ε/10) s; the steps are far longer, so a step holds the whole dip.
     const S dip = S(2) * sqrt(S(S(2) * eps / S(10)));
     EXPECT_GT(S(r.events[0].t / S(static_cast<double>(r.stats.steps))), S(S(10) * dip));
+  }
+}
+
+// proofs/simulate_method.md (h): the grazing root is ill-conditioned (the gap's slope at t₋ is √(20ε)).
+// Reference: the root of 1/2 − v t + 5t², t₋ = (v − √(v² − 10))/10, in mp50 from the double v of the start.
+// Measured (relative): ε = 1e-6, 1.4e-14 at the default tol and 5.0e-14 at tol 1e-10; ε = 1e-9 (slope 1.4e-4),
+// 2.1e-12 and 5.8e-13. The bounds hold them with a margin of about 3.
+TEST(SimulateEventTimes, GrazingRootInDouble) {
+  const auto m = chapter_example<double>();
+  for (const char* eps : {"1e-6", "1e-9"}) {
+    for (double tol : {0.0, 1e-10}) {
+      SimulationOptions<double> o;
+      o.tol = tol;
+      const auto x0 = grazing_start(v<double>(eps));
+      const auto r = simulate(m, Mode(), x0, constant(v2<double>(0, -10)), 0.5, o);
+      ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
+      ASSERT_FALSE(r.events.empty());
+      const mp50 vy(x0.qd[1]), t = (vy - sqrt(mp50(vy * vy - 10))) / 10;
+      const double error = static_cast<double>(mp50(abs(mp50(r.events[0].t) - t) / t));
+      const bool moderate = std::string(eps) == "1e-6";
+      EXPECT_LE(error, moderate ? (tol == 0 ? 5e-14 : 1.5e-13) : (tol == 0 ? 6e-12 : 2e-12)) << "ε = " << eps << ", tol " << tol;
+    }
   }
 }
 

@@ -298,10 +298,11 @@ void expect_times(const char* scene, const Simulation<S>& r, const std::vector<c
 
 // proofs/simulate_method.md (h): the impact times of two rocking blocks at the default tolerance against
 // quadrature (proofs/scripts/rocking_quadrature.py w h θ₀, 60 digits). The target is 2e-15
-// relative in double and 1e-45 in mp50; today's double errors (measured at 9855aac) are the integrator's
-// global error and grow arc by arc, to 3.0e-13 at the 12th impact: these bounds hold them with a margin
-// of about 3, so that a change that makes them worse fails. In double only: the mp50 runs take minutes
-// (measured with this test typed on mp50 over the first two impacts: 1.0e-46 and 7.5e-42).
+// relative in double and 1e-45 in mp50. With the compensated Dormand–Prince (rbhd/core/dormand_prince.hpp)
+// the double errors are 1.3e-15 at the first impact, growing to 1.3e-14 at the 10th (3.0e-13 with
+// odeint's uncompensated one): the bounds hold them with a margin of about 3, so that a change that makes
+// them worse fails. In double only: the mp50 runs take minutes (measured with this test typed on mp50
+// over the first two impacts: 1.0e-46 and 7.5e-42).
 TEST(SimulateEventTimes, RockingBlocksInDouble) {
   using S = double;
   expect_times("block", rock<S>("1/2", "1", "0.1", 1.46),
@@ -316,10 +317,10 @@ TEST(SimulateEventTimes, RockingBlocksInDouble) {
                 "1.4070150787820784711781224164813483129488801030513861889",
                 "1.4269610899237625912142541308876122699619969312726273882",
                 "1.4409219081946961608182592167424952446522594468241303029",
-                "1.4506940045139527139255043231644900950384470567628040317"}, 6, "1e-12");
+                "1.4506940045139527139255043231644900950384470567628040317"}, 6, "4e-14");
   // rocking_quadrature.py 0.3 1.2 0.2 (80 working digits: these 50 digits agree with 60 to 1e-46), a slender
-  // block (Housner's ratio 0.912); measured 5.5e-15, 5.8e-14,
-  // 3.7e-14, 2.3e-14
+  // block (Housner's ratio 0.912); measured 2.4e-15, 1.3e-14, 1.6e-14, 1.8e-14 (odeint's Dormand–Prince:
+  // 5.5e-15, 5.8e-14, 3.7e-14, 2.3e-14)
   expect_times("slender_block", rock<S>("3/10", "6/5", "0.2", 4.0),
                {"0.9763150501977092489949995442924929612868834166321",
                 "2.1710839623249246359995407719664101946896719827819",
@@ -332,20 +333,20 @@ TEST(SimulateEventTimes, RockingBlocksInDouble) {
                 "6.6055005228150528838747884293768734810958504274333",
                 "6.983122614550278694048741955519669943803244164866",
                 "7.32334729382226299185281141072470957691836712951",
-                "7.6305824420285549911876386295958770061810190772155"}, 4, "2e-13");
+                "7.6305824420285549911876386295958770061810190772155"}, 4, "5e-14");
 }
 
 // The pendulum on the wall released from rest at θ = −4/5 hits the wall at sin θ = 1/2, stops and lifts
 // off at once: t₁ = (K(k²) + F(φ₁ | k²))/ω in closed form (proofs/scripts/pendulum_wall_closed_form.py
-// 0.8). Target 2e-15 relative in double, 1e-45 in mp50. Measured 8.8e-16 in double and 1.3e-47 in mp50
-// (until 0.8); in double the error depends on the step sequence: 1.07e-14 with until 2. Bound 3e-14 in double.
+// 0.8). Target 2e-15 relative in double, 1e-45 in mp50. Measured 1.9e-16 in double (until 0.8; 9.9e-17
+// with until 2, where odeint's uncompensated Dormand–Prince gave 1.07e-14) and 1.3e-47 in mp50.
 TYPED_TEST(SimulateBodies, PendulumOnTheWallToTheLastDigit) {
   using S = TypeParam;
   const auto r = run<S>("pendulum_wall.json", {}, {vs<S>({v<S>("-4/5")}), vs<S>({S(0)})}, constant(vs<S>({S(0)})), v<S>("0.8"));
   ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
   ASSERT_EQ(sequence("pendulum_wall.json", r), (std::vector<std::string>{"{}>{wall}", "{wall}>{}"}));
   const char* t1 = "0.757337454424024967059181969862115327079213892704448309";
-  expect_times("pendulum", r, {t1, t1}, 2, std::is_same_v<S, double> ? "3e-14" : "1e-45");
+  expect_times("pendulum", r, {t1, t1}, 2, std::is_same_v<S, double> ? "1e-15" : "1e-45");
 }
 
 // Convergence on a constrained nonlinear arc (rocking about L): the error of the second impact time

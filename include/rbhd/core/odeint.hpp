@@ -2,6 +2,7 @@
 // dense-output stepper of each scalar, which the executions integrate with (rbhd/hybrid/simulate.hpp).
 #pragma once
 
+#include "rbhd/core/dormand_prince.hpp"
 #include "rbhd/core/scalar.hpp"
 
 #include <boost/numeric/odeint.hpp>
@@ -48,15 +49,13 @@ template <class S> std::pair<Vec<S>, Vec<S>> odeint_split(const std::vector<S>& 
 }
 
 /// Calls `f` with a dense-output stepper for the state type std::vector<S>: Dormand–Prince 5(4) in
-/// double; Bulirsch–Stoer (extrapolation, variable order) in mp50 and mp100, where an order-5 method
+/// double, with compensated accumulation of the state and exact step ends (rbhd/core/dormand_prince.hpp); Bulirsch–Stoer (extrapolation, variable order) in mp50 and mp100, where an order-5 method
 /// would need millions of steps for tolerances of 1e-30 and below. `max_step` 0 means no limit.
 template <class S, class F> void with_dense_stepper(const S& tol, const S& max_step, F&& f) {
   using namespace boost::numeric::odeint;
   using V = std::vector<S>;
   if constexpr (std::is_same_v<S, double>) {
-    using Dopri = runge_kutta_dopri5<V, S, V, S>;
-    if (max_step > S(0)) f(make_dense_output(tol, tol, max_step, Dopri()));
-    else f(make_dense_output(tol, tol, Dopri()));
+    f(CompensatedDormandPrince<S>(tol, max_step));
   } else {
     f(bulirsch_stoer_dense_out<V, S, V, S>(tol, tol, S(1), S(1), max_step));
   }
