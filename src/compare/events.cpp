@@ -80,8 +80,12 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
     const Mode joined = to.minus(from), left = from.minus(to);
     for (auto j : (joined & K.normals()).indices()) {
       if (t) break;
-      t = first_zero(c, previous, k, [&](std::size_t a) { return idx(r.gap[a], j); });
-      for (std::size_t b = previous; b <= k && !t; ++b)
+      // Rows from the previous event on where j touches but separates are j leaving, not joining: a
+      // rocking block's impact of one corner at θ = 0 has the other's gap at 0 too, moving away.
+      std::size_t from_row = previous;
+      while (from_row < k && idx(r.gap[from_row], j) <= gap_tol && idx(r.vel[from_row], j) > vel_tol) ++from_row;
+      t = first_zero(c, from_row, k, [&](std::size_t a) { return idx(r.gap[a], j); });
+      for (std::size_t b = from_row; b <= k && !t; ++b)
         if (idx(r.gap[b], j) <= gap_tol) t = c.t[b];
     }
     for (auto j : joined.minus(K.normals()).indices()) {
