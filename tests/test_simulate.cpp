@@ -4,6 +4,7 @@
 #include "simulating.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace rbhd::testing {
@@ -157,6 +158,23 @@ TEST(SimulateEventTimes, GrazingRootInDouble) {
       EXPECT_LE(error, moderate ? (tol == 0 ? 5e-14 : 1.5e-13) : (tol == 0 ? 6e-12 : 2e-12)) << "ε = " << eps << ", tol " << tol;
     }
   }
+}
+
+// proofs/simulate_method.md (h): an impact's snap puts q on the contact to the last bit. In the chapter's
+// §A a floor gap left at rounding's 16ε after t₁ (1.3e-15 with the compensated stepper's dense output)
+// moved t₃ by 3.4e-15 and, through the slide at 0.2 after it (dt₄/dt₃ = 15·4/0.2 = 300), t₄ = 16.1 by
+// 9.6e-13. Snapped, q at t₁ is on the floor exactly; t₂ and t₃ are within 1 ulp (t₃ is the double just
+// below 1.1) and t₄ is measured off by 3.3e-14, 300 times t₃'s; the bound 1e-13 is t₃ within 1.5 ulp.
+TEST(SimulateEventTimes, ImpactsSnapOntoTheContactToTheLastBit) {
+  const auto m = chapter_example<double>();
+  const auto r = simulate(m, Mode(), State<double>{v2<double>(0, 0), v2<double>(1, 0)}, constant(v2<double>(0, -10)), 20.0);
+  ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
+  ASSERT_EQ(sequence(m.constraints(), r), (std::vector<std::string>{"0>3", "3>2", "2>3", "3>34"}));
+  EXPECT_EQ(r.events[0].q[1], -1.0);  // wall 3, y = −1
+  const double ulp = std::numeric_limits<double>::epsilon();
+  EXPECT_LE(std::abs(r.events[1].t - 1.0), ulp);
+  EXPECT_LE(std::abs(r.events[2].t - 1.1), 1.1 * ulp);
+  EXPECT_LE(std::abs(r.events[3].t - 16.1), 1e-13);
 }
 
 TYPED_TEST(SimulateChapter, NearMissHasNoEvent) {

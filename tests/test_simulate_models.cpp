@@ -299,9 +299,9 @@ void expect_times(const char* scene, const Simulation<S>& r, const std::vector<c
 // proofs/simulate_method.md (h): the impact times of two rocking blocks at the default tolerance against
 // quadrature (proofs/scripts/rocking_quadrature.py w h θ₀, 60 digits). The target is 2e-15
 // relative in double and 1e-45 in mp50. With the compensated Dormand–Prince (rbhd/core/dormand_prince.hpp)
-// the double errors are 1.3e-15 at the first impact, growing to 1.3e-14 at the 10th (3.0e-13 with
-// odeint's uncompensated one): the bounds hold them with a margin of about 3, so that a change that makes
-// them worse fails. In double only: the mp50 runs take minutes (measured with this test typed on mp50
+// and the impacts snapped to the last bit the double errors are 1.3e-15 at the first impact, growing to
+// 2.0e-14 at the 11th and 12th (3.0e-13 with odeint's uncompensated one; 1.3e-14 compensated without the
+// snap): the bounds hold them with a margin of 2 to 3, so that a change that makes them worse fails. In double only: the mp50 runs take minutes (measured with this test typed on mp50
 // over the first two impacts: 1.0e-46 and 7.5e-42).
 TEST(SimulateEventTimes, RockingBlocksInDouble) {
   using S = double;
@@ -319,7 +319,7 @@ TEST(SimulateEventTimes, RockingBlocksInDouble) {
                 "1.4409219081946961608182592167424952446522594468241303029",
                 "1.4506940045139527139255043231644900950384470567628040317"}, 6, "4e-14");
   // rocking_quadrature.py 0.3 1.2 0.2 (80 working digits: these 50 digits agree with 60 to 1e-46), a slender
-  // block (Housner's ratio 0.912); measured 2.4e-15, 1.3e-14, 1.6e-14, 1.8e-14 (odeint's Dormand–Prince:
+  // block (Housner's ratio 0.912); measured 2.4e-15, 6.6e-15, 9.5e-15, 1.2e-14 (odeint's Dormand–Prince:
   // 5.5e-15, 5.8e-14, 3.7e-14, 2.3e-14)
   expect_times("slender_block", rock<S>("3/10", "6/5", "0.2", 4.0),
                {"0.9763150501977092489949995442924929612868834166321",

@@ -42,7 +42,7 @@ def test_simulate_the_chapters_execution(chapter):
     a = chapter.simulate([], [0, 0], [1, 0], u=[0, -10], until=20)
     assert a["status"] == "reached_time" and a["message"] == ""
     assert [(e["from"], e["to"]) for e in a["events"]] == [([], ["3"]), (["3"], ["2"]), (["2"], ["3"]), (["3"], ["3", "4"])]
-    assert [e["t"] for e in a["events"]] == [0.44721359549995787, 1.0, 1.1000000000000008, 16.099999999999767]
+    assert [e["t"] for e in a["events"]] == [0.44721359549995787, 1.0, 1.0999999999999999, 16.100000000000033]
     assert math.isclose(a["events"][0]["t"], 1 / math.sqrt(5), rel_tol=1e-15)
-    assert a["final"] == {"mode": ["3", "4"], "q": [-1.9999999999999998, -0.9999999999999998], "qd": [0.0, 0.0], "t": 20.0}
+    assert a["final"] == {"mode": ["3", "4"], "q": [-2.0, -1.0], "qd": [0.0, 0.0], "t": 20.0}
     assert a["stats"]["events"] == 4 and a["stats"]["steps"] == 10

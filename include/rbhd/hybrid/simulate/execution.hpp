@@ -251,7 +251,7 @@ template <Model Mdl> class Execution {
       for (std::size_t i = 0; i < w.size(); ++i)
         if (w[i].cause == EventCause::impact && abs_value(here.g[i]) <= abs_value(here.dg[i]) * tau + here.zero[i])
           snapped = snapped.with(w[i].constraint);
-      project_.position(te, input(te), x, snapped);
+      project_.position(te, input(te), x, snapped, S(0), true);
     } else if (c.cause == EventCause::slip_to_stick) {
       project_.velocity(te, input(te), x, r_.mode.with(c.constraint));
     }

@@ -60,8 +60,9 @@ template <Model Mdl> struct Projector {
 
   /// q onto a_Z(q) = 0 (Z's normals). `allowed`: residuals up to it are left alone (the drift test
   /// after a step allows the integration tolerance). Newton steps go on until the residual is at
-  /// rounding level or stops halving. Returns whether q moved.
-  bool position(const S& t, const Vec<S>& u, State<S>& x, Mode Z, const S& allowed = S(0)) const {
+  /// rounding level or stops halving; with `last_bit` (an impact's snap), then on while they still
+  /// decrease it (one that does not is undone). Returns whether q moved.
+  bool position(const S& t, const Vec<S>& u, State<S>& x, Mode Z, const S& allowed = S(0), bool last_bit = false) const {
     std::vector<Eigen::Index> rows;
     for (auto k : Z.indices())
       if (m.constraints().is_normal(k)) rows.push_back(static_cast<Eigen::Index>(k));
@@ -83,6 +84,40 @@ template <Model Mdl> struct Projector {
       const auto d = correction(s, rows, r);
       if (!d) break;
       x.q -= *d;
+      moved = true;
+    }
+    if (last_bit) moved = to_last_bit(t, u, x, rows) || moved;
+    return moved;
+  }
+
+  /// Newton steps on the rows of a_Z while they decrease its largest residual (at most 4: from
+  /// rounding level, each gains a few bits). Rounding's 16ε of the scale is left by `position` alone;
+  /// at an impact it would stay in the state and feed every later crossing of that gap, a slow one
+  /// multiplying it (proofs/simulate_method.md (h)). Returns whether q moved.
+  bool to_last_bit(const S& t, const Vec<S>& u, State<S>& x, const std::vector<Eigen::Index>& rows) const {
+    const auto largest = [&](const Snapshot<S>& s, Vec<S>& r) {
+      r.resize(static_cast<Eigen::Index>(rows.size()));
+      S size = S(0);
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        r[static_cast<Eigen::Index>(k)] = s.gap[rows[k]];
+        size = std::max(size, abs_value(S(s.gap[rows[k]])));
+      }
+      return size;
+    };
+    bool moved = false;
+    Snapshot<S> s = snap(t, u, x);
+    Vec<S> r;
+    S size = largest(s, r);
+    for (int iteration = 0; iteration < 4 && !rows.empty() && size > S(0); ++iteration) {
+      const auto d = correction(s, rows, r);
+      if (!d) break;
+      State<S> y = x;
+      y.q -= *d;
+      Snapshot<S> sy = snap(t, u, y);
+      Vec<S> ry;
+      const S next = largest(sy, ry);
+      if (!(next < size)) break;
+      x = std::move(y), s = std::move(sy), r = std::move(ry), size = next;
       moved = true;
     }
     return moved;
