@@ -4,6 +4,8 @@
 #include "simulating.hpp"
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 namespace rbhd::testing {
 namespace {
@@ -134,6 +136,45 @@ TYPED_TEST(SimulateChapter, GrazingIsNotMissed) {
     const S dip = S(2) * sqrt(S(S(2) * eps / S(10)));
     EXPECT_GT(S(r.events[0].t / S(static_cast<double>(r.stats.steps))), S(S(10) * dip));
   }
+}
+
+// proofs/simulate_method.md (h): the grazing root is ill-conditioned (the gap's slope at t₋ is √(20ε)).
+// Reference: the root of 1/2 − v t + 5t², t₋ = (v − √(v² − 10))/10, in mp50 from the double v of the start.
+// Measured (relative): ε = 1e-6, 1.4e-14 at the default tol and 5.0e-14 at tol 1e-10; ε = 1e-9 (slope 1.4e-4),
+// 2.1e-12 and 5.8e-13. The bounds hold them with a margin of about 3.
+TEST(SimulateEventTimes, GrazingRootInDouble) {
+  const auto m = chapter_example<double>();
+  for (const char* eps : {"1e-6", "1e-9"}) {
+    for (double tol : {0.0, 1e-10}) {
+      SimulationOptions<double> o;
+      o.tol = tol;
+      const auto x0 = grazing_start(v<double>(eps));
+      const auto r = simulate(m, Mode(), x0, constant(v2<double>(0, -10)), 0.5, o);
+      ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
+      ASSERT_FALSE(r.events.empty());
+      const mp50 vy(x0.qd[1]), t = (vy - sqrt(mp50(vy * vy - 10))) / 10;
+      const double error = static_cast<double>(mp50(abs(mp50(r.events[0].t) - t) / t));
+      const bool moderate = std::string(eps) == "1e-6";
+      EXPECT_LE(error, moderate ? (tol == 0 ? 5e-14 : 1.5e-13) : (tol == 0 ? 6e-12 : 2e-12)) << "ε = " << eps << ", tol " << tol;
+    }
+  }
+}
+
+// proofs/simulate_method.md (h): an impact's snap puts q on the contact to the last bit. In the chapter's
+// §A a floor gap left at rounding's 16ε after t₁ (1.3e-15 with the compensated stepper's dense output)
+// moved t₃ by 3.4e-15 and, through the slide at 0.2 after it (dt₄/dt₃ = 15·4/0.2 = 300), t₄ = 16.1 by
+// 9.6e-13. Snapped, q at t₁ is on the floor exactly; t₂ and t₃ are within 1 ulp (t₃ is the double just
+// below 1.1) and t₄ is measured off by 3.3e-14, 300 times t₃'s; the bound 1e-13 is t₃ within 1.5 ulp.
+TEST(SimulateEventTimes, ImpactsSnapOntoTheContactToTheLastBit) {
+  const auto m = chapter_example<double>();
+  const auto r = simulate(m, Mode(), State<double>{v2<double>(0, 0), v2<double>(1, 0)}, constant(v2<double>(0, -10)), 20.0);
+  ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
+  ASSERT_EQ(sequence(m.constraints(), r), (std::vector<std::string>{"0>3", "3>2", "2>3", "3>34"}));
+  EXPECT_EQ(r.events[0].q[1], -1.0);  // wall 3, y = −1
+  const double ulp = std::numeric_limits<double>::epsilon();
+  EXPECT_LE(std::abs(r.events[1].t - 1.0), ulp);
+  EXPECT_LE(std::abs(r.events[2].t - 1.1), 1.1 * ulp);
+  EXPECT_LE(std::abs(r.events[3].t - 16.1), 1e-13);
 }
 
 TYPED_TEST(SimulateChapter, NearMissHasNoEvent) {

@@ -12,15 +12,19 @@ Absolute angles θ1, θ2 from the downward vertical, point masses on massless li
 wall where a(θ) = d − l1 sin θ1 − l2 sin θ2 = 0: the first sign change of a on a grid of `n` points in
 [0, T], then the root by Anderson's method on the integrated solution.
 
-Usage: double_pendulum_ode.py q0 qd0 T n digits    e.g.  -0.6,-1.0 0,0 1.2 24 66
+Usage: double_pendulum_ode.py q0 qd0 T n digits [double]    e.g.  -0.6,-1.0 0,0 1.2 24 66 double
+With `double`, the start is the decimals rounded to the nearest double (the start of a `double` run,
+whose t_1 differs from the exact decimals' by about 1e-16 relative); without, the exact decimals.
 Prints t_1 and q(t_1), qd(t_1⁻).
 """
 import sys
 from mpmath import mp, mpf, sin, cos, odefun, findroot, matrix, lu_solve
 
-q0 = [mpf(x) for x in sys.argv[1].split(",")]
-qd0 = [mpf(x) for x in sys.argv[2].split(",")]
-T, n, mp.dps = mpf(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
+mp.dps = int(sys.argv[5])
+start = (lambda x: mpf(float(x))) if sys.argv[6:] == ["double"] else mpf
+q0 = [start(x) for x in sys.argv[1].split(",")]
+qd0 = [start(x) for x in sys.argv[2].split(",")]
+T, n = mpf(sys.argv[3]), int(sys.argv[4])
 m1 = m2 = l1 = l2 = mpf(1)
 g, d = mpf("9.81"), mpf(6) / 5
 

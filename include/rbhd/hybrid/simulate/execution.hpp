@@ -268,7 +268,7 @@ template <Model Mdl> class Execution {
       for (std::size_t i = 0; i < w.size(); ++i)
         if (w[i].cause == EventCause::impact && abs_value(here.g[i]) <= abs_value(here.dg[i]) * tau + here.zero[i])
           snapped = snapped.with(w[i].constraint);
-      project_.position(te, input(te), x, snapped);
+      project_.position(te, input(te), x, snapped, S(0), true);
     } else if (c.cause == EventCause::slip_to_stick) {
       // q onto I's manifold first: settle's projection onto I would otherwise move q after the slip
       // was zeroed and leave A_i qd at the drift's size (1.7e-43 in mp50 at tol 1e-30), which the
