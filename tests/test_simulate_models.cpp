@@ -317,6 +317,28 @@ TEST(SimulateStart, ASlipThatSticksIsZeroedOnTheManifold) {
   }
 }
 
+// Two bars of the battery in double at loose tolerances (one spinning at 3.1544, tol 1e-8; one dropped
+// from 79.7 at tol 1e-6): the left end's impact is followed by its liftoff in a chain, so the arc after
+// it starts with the left gap at 0 and its rate 0 exactly (the impact's snap puts q on the contact to
+// the last bit), and the dense output's error (about tol) read the gap below zero at once. A row
+// released at the instant by a non-impulsive transition is read against the run's tolerance until it
+// has left zero (proofs/simulate_method.md (i)).
+TEST(SimulateStart, ACornerLiftedInAChainIsNotAnImpactAtOnce) {
+  struct Case {
+    State<double> x0;
+    double until, tol;
+  };
+  for (const Case& c : {Case{{vs<double>({0, 1.1046, -0.3434}), vs<double>({0, 0, 3.1544})}, 1.1394, 1e-8},
+                        Case{{vs<double>({0, 79.7077, 0.0572}), vs<double>({0, 0, 0})}, 5.9852, 1e-6}}) {
+    SimulationOptions<double> o;
+    o.tol = c.tol;
+    const auto r = run<double>("bar.json", {}, c.x0, {}, c.until, o);
+    ASSERT_EQ(r.status, SimulationStatus::reached_time) << "tol " << c.tol << ": " << r.message;
+    ASSERT_GE(r.events.size(), 2u);
+    EXPECT_EQ(sequence("bar.json", r)[0], "{}>{left}") << "tol " << c.tol;
+  }
+}
+
 /// The impact times of a rocking block (half-width w, half-height h) released at rest on L at tilt θ₀, at
 /// the default tolerance.
 template <class S> Simulation<S> rock(const char* w, const char* h, const char* theta0, const S& until) {

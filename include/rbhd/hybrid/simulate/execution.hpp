@@ -144,14 +144,17 @@ template <Model Mdl> class Execution {
     if (o_.max_step > S(0) && o_.max_step < dt) dt = o_.max_step;
     stepper->initialize(join(r_.x), r_.t, S(dt / S(16)));
     Probe<S> start = probe_at(r_.t, r_.x, w);
-    // A slip velocity that starts the arc at zero within the run's tolerance (a row just released by
-    // a stick-to-slip: its value and rate are the residuals of a tie) is read against that tolerance
-    // until it has clearly left zero: the dense output's own error must not read as a crossing at
-    // once (proofs/simulate_method.md (i); test SimulateStart.ASlipThatBeginsWithATiedRateIsNotACrossingAtOnce).
-    // Gaps keep the scalar's zero: near a Zeno limit at a loose tol their impacts are that small.
+    // A row released at this instant by a non-impulsive transition (a stick-to-slip, a liftoff in a
+    // chain) starts the arc at zero, its value and rate the residuals of a tie. Its watch is read
+    // against the run's tolerance until it has clearly left zero: the dense output's own error must
+    // not read as a crossing at once (proofs/simulate_method.md (i); tests
+    // SimulateStart.ASlipThatBeginsWithATiedRateIsNotACrossingAtOnce, SimulateStart.ACornerLiftedInAChainIsNotAnImpactAtOnce).
+    Mode released;
+    for (auto e = r_.events.rbegin(); e != r_.events.rend() && !(e->t < r_.t); ++e)
+      if (e->kind == Case::non_impulsive) released = released | e->from.minus(e->to);
     const S widen = std::max(S(1), S(S(16) * o_.tol / Tolerance<S>::relative()));
     std::vector<bool> unarmed(w.size(), false);
-    for (std::size_t i = 0; i < w.size(); ++i) unarmed[i] = w[i].cause == EventCause::slip_to_stick && abs_value(start.g[i]) <= start.zero[i] * widen;
+    for (std::size_t i = 0; i < w.size(); ++i) unarmed[i] = has_derivative(w[i]) && released.contains(w[i].constraint) && abs_value(start.g[i]) <= start.zero[i] * widen;
     const auto read = [&](Probe<S> p) {
       for (std::size_t i = 0; i < w.size(); ++i)
         if (unarmed[i]) p.zero[i] *= widen;

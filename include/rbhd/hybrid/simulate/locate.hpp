@@ -52,6 +52,21 @@ std::optional<Found<S>> scan(const At& at, const std::vector<Watch>& w, const Pr
         const S tm = locate([&](const S& t) { return S(at(t).dg[i]); }, a.t, b.t, a.dg[i], b.dg[i]);
         const Probe<S> pm = at(tm);
         t = pm.g[i] > S(0) ? locate(value(i), tm, b.t, pm.g[i], b.g[i]) : a.t;
+      } else if (has_derivative(w[i]) && abs_value(a.g[i]) <= a.zero[i]) {
+        // Zero at a with rate zero to rounding (a corner lifted in a chain after its plastic impact)
+        // and a rise of second order: the first point of a halving toward a where it is above zero
+        // starts the bracket of the crossing; if there is none, it never rose and the crossing is at a
+        // (test SimulateStart.ACornerLiftedInAChainIsNotAnImpactAtOnce).
+        t = a.t;
+        S m = b.t;
+        for (int k = 0; k < std::numeric_limits<S>::digits && a.t < m; ++k) {
+          m = S(a.t + (m - a.t) / S(2));
+          const S gm = at(m).g[i];
+          if (gm > S(0)) {
+            t = locate(value(i), m, b.t, gm, b.g[i]);
+            break;
+          }
+        }
       } else {
         t = a.t;
       }
