@@ -256,12 +256,14 @@ TYPED_TEST(SimulateBodies, BarTiltedAtEveryTolerance) {
 // end of that step whenever the projection alone put the crossing below −η at the event, i.e. past
 // the impact: the guard then refused a state outside D (state_not_in_domain, a_BR = −0.0198). There
 // the look-ahead is now the event's own projected state (proofs/simulate_method.md (c)).
-TEST(SimulateLookAhead, ProjectedCrossingBelowEtaLooksAheadAtTheEventItself) {
+/// The cube of cube_edge_3d in mp50 at each tolerance: the scenario's five events, its stick-to-slip
+/// within 1000 tol of the mp100 answer.
+void expect_cube_scenario(std::initializer_list<const char*> tolerances) {
   const std::vector<std::string> expected{"{}>{BL,BLx,BLz}", "{BL,BLx,BLz}>{BL,BLz}", "{BL,BLz}>{BR,BRz}",
                                           "{BR,BRz}>{BL,BLz,BR,BRz}", "{BL,BLz,BR,BRz}>{BL,BLx,BLz,BR,BRx,BRz}"};
   const State<mp50> x0{vs<mp50>({mp50(0), v<mp50>("0.5"), mp50(0), v<mp50>("0.7")}), vs<mp50>({mp50(1), mp50(0), v<mp50>("0.5"), mp50(0)})};
   const mp50 t_stick = v<mp50>("0.39872272325122187790332892220957189266");  // the scenario's mp100 answer
-  for (const char* tol : {"1e-15", "1e-18"}) {
+  for (const char* tol : tolerances) {
     SimulationOptions<mp50> o;
     o.tol = v<mp50>(tol);
     const auto r = run<mp50>("cube_edge_3d.json", {}, x0, {}, v<mp50>("0.6"), o);
@@ -271,25 +273,14 @@ TEST(SimulateLookAhead, ProjectedCrossingBelowEtaLooksAheadAtTheEventItself) {
   }
 }
 
+TEST(SimulateLookAhead, ProjectedCrossingBelowEtaLooksAheadAtTheEventItself) { expect_cube_scenario({"1e-15", "1e-18"}); }
+
 // The same cube at tolerances between mp50's loosest and tightest: BLx, released at its stick-to-slip,
 // starts to slide with the tie's residual rate s·(A q̈ + Ȧ qd) = −4e-22 (at tol 1e-22) against its slip,
 // and the dense output's error (about tol) put its slip velocity 5e-29 below zero at once. The run
 // stopped with step_failure ("crosses zero at once"); a watch that starts at zero is now read against
 // the run's tolerance until it has left zero (proofs/simulate_method.md (i)).
-TEST(SimulateStart, ASlipThatBeginsWithATiedRateIsNotACrossingAtOnce) {
-  const std::vector<std::string> expected{"{}>{BL,BLx,BLz}", "{BL,BLx,BLz}>{BL,BLz}", "{BL,BLz}>{BR,BRz}",
-                                          "{BR,BRz}>{BL,BLz,BR,BRz}", "{BL,BLz,BR,BRz}>{BL,BLx,BLz,BR,BRx,BRz}"};
-  const State<mp50> x0{vs<mp50>({mp50(0), v<mp50>("0.5"), mp50(0), v<mp50>("0.7")}), vs<mp50>({mp50(1), mp50(0), v<mp50>("0.5"), mp50(0)})};
-  const mp50 t_stick = v<mp50>("0.39872272325122187790332892220957189266");  // the scenario's mp100 answer
-  for (const char* tol : {"1e-22", "1e-26", "1e-30"}) {
-    SimulationOptions<mp50> o;
-    o.tol = v<mp50>(tol);
-    const auto r = run<mp50>("cube_edge_3d.json", {}, x0, {}, v<mp50>("0.6"), o);
-    ASSERT_EQ(r.status, SimulationStatus::reached_time) << "tol " << tol << ": " << r.message;
-    EXPECT_EQ(sequence("cube_edge_3d.json", r), expected) << "tol " << tol;
-    EXPECT_LE(abs_value(mp50(r.events[1].t - t_stick)), mp50(1000) * o.tol) << "tol " << tol;
-  }
-}
+TEST(SimulateStart, ASlipThatBeginsWithATiedRateIsNotACrossingAtOnce) { expect_cube_scenario({"1e-22", "1e-26", "1e-30"}); }
 
 // A scene of the battery (box#65: h = 0.1, μ = 0.5, w = 0.5) in mp50 at tol 1e-20 and 1e-30: at BLt's
 // slip-to-stick the slip was zeroed before settle projected q onto {BL} (the drift of mp50 runs is
