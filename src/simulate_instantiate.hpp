@@ -10,4 +10,7 @@
                                                      const MODEL::Scalar&,                          \
                                                      const SimulationOptions<MODEL::Scalar>&,       \
                                                      const MODEL::Scalar&);                         \
+  template std::optional<Root<MODEL::Scalar>> arc_root<MODEL>(const MODEL&, const InputFunction<MODEL::Scalar>&, \
+                                                              const RootQuery<MODEL::Scalar>&,      \
+                                                              const SimulationOptions<MODEL::Scalar>&); \
   }

@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
   }
   std::string until, tol, max_step, output_step, csv, svg, zeno;
   std::size_t max_events = 0;
-  bool progress = false;
+  bool progress = false, no_refine = false;
   if (auto* sim = command("simulate", "the hybrid execution from (mode, q, qd) until --until: its events, arcs and final "
                                       "state.\n  e.g. rbhd simulate examples/models/chapter.json --mode {} --q 0,0 --qd 1,0 "
                                       "--u 0,-10 --until 20")) {
@@ -127,6 +127,7 @@ int main(int argc, char** argv) {
     sim->add_option("--tol", tol, "integration tolerance (default 1e-15 double, 1e-47 mp50, 1e-97 mp100)");
     sim->add_option("--zeno", zeno, "at accumulating impacts: stop (default) or continue past t∞ from the limit")
         ->check(CLI::IsMember({"stop", "continue"}));
+    sim->add_flag("--no-refine", no_refine, "double: keep ill-conditioned event roots as located, without asking them again in mp50");
     sim->add_flag("--progress", progress, "print the time reached and the events so far to stderr (default when stderr is a terminal)");
     sim->add_option("--max-step", max_step, "largest integration step");
     sim->add_option("--max-events", max_events, "stop with step_failure after this many events (default 100000)");
@@ -243,6 +244,7 @@ int main(int argc, char** argv) {
       if (end && *end == '\0' && span > 0) req["output_step"] = span / 240;
     }
     if (!zeno.empty()) req["zeno"] = zeno;
+    if (no_refine) req["refine"] = false;
     if (max_events > 0) req["max_events"] = max_events;
     if (!csv.empty() || !svg.empty()) req["trajectory"] = true;
   }

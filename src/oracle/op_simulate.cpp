@@ -104,6 +104,7 @@ template <class S, class W> void write_simulation(W& w, const Names& n, const Si
   w.key("evaluations"), w.unsigned_integer(run.stats.evaluations);
   w.key("events"), w.unsigned_integer(run.events.size());
   w.key("projections"), w.unsigned_integer(run.stats.projections);
+  w.key("refinements"), w.unsigned_integer(run.stats.refinements);
   w.key("steps"), w.unsigned_integer(run.stats.steps);
   w.end_object();
   w.key("status"), w.string(to_string(run.status));
@@ -127,6 +128,20 @@ template <class S, class W> void write_simulation(W& w, const Names& n, const Si
 
 }  // namespace
 
+RootRefinement<double> refinement_in_mp50(Context& c, InputFunction<double> u) {
+  return [&c, u](const RootQuery<double>& q) -> std::optional<Root<double>> {
+    const auto wide = [](const Vec<double>& v) { return Vec<mp50>(v.cast<mp50>()); };
+    const InputFunction<mp50> u_wide =
+        u ? InputFunction<mp50>([u, wide](const mp50& t) { return wide(u(static_cast<double>(t))); }) : InputFunction<mp50>();
+    const RootQuery<mp50> w{q.mode, q.slip, mp50(q.t0), State<mp50>{wide(q.x0.q), wide(q.x0.qd)}, q.cause, q.constraint, mp50(q.t)};
+    SimulationOptions<mp50> o;
+    o.tol = mp50(1e-30);  // the root to about 30 digits: far more than a double's
+    const auto root = c.with_model<mp50>([&](const auto& m) { return arc_root(m, u_wide, w, o); });
+    if (!root) return std::nullopt;
+    return Root<double>{static_cast<double>(root->t), State<double>{root->x.q.template cast<double>(), root->x.qd.template cast<double>()}};
+  };
+}
+
 /// The execution from (mode, q, qd) at t with the constant input u, until `until`.
 template <class S, class R, class W> void simulate_op(Context& c, const R& r, W& w) {
   if constexpr (ScalarTraits<S>::is_exact) {
@@ -137,9 +152,12 @@ template <class S, class R, class W> void simulate_op(Context& c, const R& r, W&
       const Input<S> in = c.input<S>(r);  // t and u, then q and qd, then the options
       const State<S> x0 = c.state<S>(r);
       S until;
-      const SimulationOptions<S> o = options<S>(c, r, until);
+      SimulationOptions<S> o = options<S>(c, r, until);
       const Vec<S> u = in.u;
       const InputFunction<S> input = [u](const S&) { return u; };
+      if constexpr (std::is_same_v<S, double>) {
+        if (r.flag("refine", true)) o.refine = refinement_in_mp50(c, input);
+      }
       write_simulation(w, c.names, simulate(model, I, x0, input, until, o, in.t), o.record);
     });
   }

@@ -57,7 +57,7 @@ std::string_view fields_of(std::string_view op) {
       {"flow", "mode q qd u t slip"},
       {"reset", "from to q qd slip explain u t"},
       {"guard", "mode q qd u t max_trend_order explain"},
-      {"simulate", "mode q qd u t until tol max_step output_step samples max_events trajectory drift zeno_width zeno"},
+      {"simulate", "mode q qd u t until tol max_step output_step samples max_events trajectory drift zeno_width zeno refine"},
       {"compare", "csv rows columns mode u gap_tol vel_tol tol trajectory"}};
   for (const auto& [name, list] : fields)
     if (name == op) return list;

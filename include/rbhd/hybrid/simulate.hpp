@@ -44,6 +44,27 @@ template <class S> struct AccumulationBracket {
 /// An input u(t); an empty function means u = 0.
 template <class S> using InputFunction = std::function<Vec<S>(const S& t)>;
 
+/// An event's root asked again of the same arc (proofs/simulate_method.md (j)): the arc's mode, slip
+/// and start, the watch that crossed, and the root found.
+template <class S> struct RootQuery {
+  Mode mode;
+  Slip slip;
+  S t0;                    ///< the arc's start
+  State<S> x0;             ///< the state there
+  EventCause cause;        ///< impact or slip_to_stick (the watches with a derivative)
+  std::size_t constraint;
+  S t;                     ///< the root found
+};
+
+/// A root and the state on the arc there.
+template <class S> struct Root {
+  S t;
+  State<S> x;
+};
+
+/// Asks a root again, e.g. of the same model in a wider scalar; nothing keeps the root found.
+template <class S> using RootRefinement = std::function<std::optional<Root<S>>(const RootQuery<S>&)>;
+
 template <class S> struct SimulationOptions {
   S tol = S(0);                ///< relative and absolute tolerance; 0 → 1e-15 (double), 1e-47 (mp50), 1e-97 (mp100)
   S max_step = S(0);           ///< largest integration step; 0 → no limit
@@ -62,6 +83,10 @@ template <class S> struct SimulationOptions {
   ZenoPolicy zeno = ZenoPolicy::stop;
   /// Called at most twice a second of wall-clock time with the time reached and the events so far.
   std::function<void(const S& t, std::size_t events)> progress;
+  /// Ill-conditioned roots (a gap or slip velocity whose rate at the root is small against its scale,
+  /// so that rounding moves the root by more than ε/4 of t) are asked again here, if set: the
+  /// command line asks its model in mp50 (proofs/simulate_method.md (j)).
+  RootRefinement<S> refine;
 };
 
 /// One transition (t, j) → (t, j + 1).
@@ -95,6 +120,7 @@ template <class S> struct Sample {
 
 struct SimulationStats {
   std::size_t steps = 0, evaluations = 0, projections = 0;  ///< evaluations: flow solves
+  std::size_t refinements = 0;                              ///< roots asked again (SimulationOptions::refine)
 };
 
 template <class S> struct Simulation {
@@ -122,6 +148,14 @@ Simulation<typename Mdl::Scalar> simulate(const Mdl& m, Mode I0, const State<typ
                                           const typename Mdl::Scalar& until,
                                           const SimulationOptions<typename Mdl::Scalar>& options = {},
                                           const typename Mdl::Scalar& t0 = typename Mdl::Scalar(0));
+
+/// The root of q's watch on F_{q.mode} from q.x0 at q.t0: Newton's method from q.t on the dense output
+/// of this scalar's stepper at options.tol (the refinement of SimulationOptions::refine, in the wider
+/// scalar). Nothing if Newton's steps leave the step that holds q.t or do not settle.
+template <Model Mdl>
+std::optional<Root<typename Mdl::Scalar>> arc_root(const Mdl& m, const InputFunction<typename Mdl::Scalar>& u,
+                                                   const RootQuery<typename Mdl::Scalar>& q,
+                                                   const SimulationOptions<typename Mdl::Scalar>& options = {});
 
 /// The accumulation time of event instants t_1 < t_2 < … if their last `window` intervals shrink
 /// geometrically (each ratio Δ_{k+1}/Δ_k in (0, 0.99]), else nothing: the point estimate

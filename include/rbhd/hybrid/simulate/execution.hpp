@@ -39,6 +39,60 @@ template <Model Mdl> class Execution {
     if (o_.tol == S(0)) o_.tol = default_simulation_tolerance<S>();
   }
 
+  /// The root of q's watch on the flow of q.mode from q.x0 (arc_root in rbhd/hybrid/simulate.hpp).
+  std::optional<Root<S>> root(const RootQuery<S>& q) {
+    r_.mode = q.mode;
+    slip_ = q.slip;
+    const std::vector<Watch> w = watches(K_, r_.mode, m_.sliding_friction(), slip_);
+    const auto i = static_cast<std::size_t>(std::find_if(w.begin(), w.end(), [&](const Watch& c) {
+                                              return c.cause == q.cause && c.constraint == q.constraint;
+                                            }) - w.begin());
+    if (i == w.size() || !has_derivative(w[i]) || !(q.t0 < q.t)) return std::nullopt;
+    // To t_lo, just before the root, with the stepper; from there one Runge–Kutta step of length
+    // h ≤ 2·margin to each Newton iterate, its error O(h⁵) far below this scalar's tolerance.
+    const auto rhs = flow();
+    const S margin = S(S(1e-9) * (S(1) + abs_value(q.t)));
+    const S t_lo = q.t0 < q.t - margin ? S(q.t - margin) : q.t0;
+    // The start is another scalar's rounding of a state on the manifold: onto this model's first
+    // (a pivot 1e-16 below the floor of a block whose fall is 0.036 high moves its energy by 3e-15).
+    State<S> x0 = q.x0;
+    project_.floor = run_scales(snapshot(m_, x0, Input<S>{q.t0, input(q.t0)}), S(q.t - q.t0));
+    project_.onto(q.t0, input(q.t0), x0, r_.mode);
+    Vector x_lo = join(x0);
+    bool reached = !(q.t0 < t_lo);
+    with_dense_stepper(o_.tol, o_.max_step, [&](const auto& prototype) {
+      if (reached) return;
+      auto stepper = prototype;
+      stepper.initialize(x_lo, q.t0, S((t_lo - q.t0) / S(16)));
+      while (!reached && r_.stats.steps < o_.max_steps) {
+        const auto span = stepper.do_step(rhs);
+        ++r_.stats.steps;
+        if (!(span.second < t_lo)) {
+          stepper.calc_state(t_lo, x_lo);
+          reached = true;
+        }
+      }
+    });
+    if (!reached) return std::nullopt;
+    boost::numeric::odeint::runge_kutta4<Vector, S, Vector, S> rk;
+    const auto at = [&](const S& t) {
+      Vector y = x_lo;
+      rk.do_step(rhs, y, t_lo, S(t - t_lo));
+      return split(y);
+    };
+    // Newton's steps on the watch: its derivative along the flow is known (watch.hpp).
+    S t = q.t;
+    for (int k = 0; k < 16; ++k) {
+      const Probe<S> p = probe_at(t, at(t), w);
+      if (!(abs_value(p.dg[i]) > S(0))) return std::nullopt;
+      const S step = p.g[i] / p.dg[i];
+      t -= step;
+      if (!(t_lo <= t && t <= q.t + margin)) return std::nullopt;
+      if (abs_value(step) <= o_.tol * (S(1) + abs_value(t))) return Root<S>{t, at(t)};
+    }
+    return std::nullopt;
+  }
+
   Simulation<S> run(Mode I0, const State<S>& x0, const S& t0) {
     r_.t = t0_ = t0;
     r_.mode = I0;
@@ -123,15 +177,9 @@ template <Model Mdl> class Execution {
 
   // ---- one arc ---------------------------------------------------------------------------------
 
-  /// One arc with a fresh copy of `prototype`. After a drift projection the stepper restarts from a
-  /// fresh copy too: Boost 1.74's bulirsch_stoer_dense_out, re-initialised while its order is at the
-  /// maximum, reads past its cost table in the first step (found by ASan); a fresh copy starts at the
-  /// middle order, where that cannot happen.
-  template <class Stepper> void arc(const Stepper& prototype) {
-    std::optional<Stepper> stepper(prototype);
-    const std::vector<Watch> w = watches(K_, r_.mode, m_.sliding_friction(), slip_);
-    r_.arcs.push_back(Arc<S>{r_.t, r_.t, r_.events.size(), r_.mode, slip_});  // its end moves with each step
-    const auto rhs = [&](const Vector& v, Vector& dv, const S& t) {
+  /// F_I of the current arc's mode and slip as the steppers' right-hand side (q̇, q̈).
+  auto flow() {
+    return [this](const Vector& v, Vector& dv, const S& t) {
       const State<S> x = split(v);
       const Vec<S> qdd = acceleration(snap(t, x)).first;
       dv.resize(v.size());
@@ -140,6 +188,37 @@ template <Model Mdl> class Execution {
         dv[static_cast<std::size_t>(i + x.q.size())] = qdd[i];
       }
     };
+  }
+
+  /// An ill-conditioned root asked again (options.refine; proofs/simulate_method.md (j)): a gap or
+  /// slip velocity whose rate at the root is small against its scale. Rounding of the watched value,
+  /// ε·scale, moves the root by ε·scale/|rate|; beyond ε/4 of t (the digits asked of an event time)
+  /// the arc is asked again from its start, in the wider scalar of the refinement. Its root replaces
+  /// the one found only within the step [ta, tb] that holds it.
+  std::optional<Root<S>> refined(const Found<S>& found, const std::vector<Watch>& w, const State<S>& x_start,
+                                 const State<S>& x, const S& ta, const S& tb) {
+    const Watch& c = w[found.watch];
+    if (!o_.refine || !has_derivative(c)) return std::nullopt;
+    const Probe<S> p = probe_at(found.t, x, w);
+    const S eps = S(std::numeric_limits<S>::epsilon());
+    const S moved = p.zero[found.watch] / S(1024) / abs_value(p.dg[found.watch]);  // ε·scale/|rate|
+    if (!(moved > eps / S(4) * abs_value(found.t))) return std::nullopt;
+    ++r_.stats.refinements;
+    std::optional<Root<S>> root = o_.refine(RootQuery<S>{r_.mode, slip_, r_.arcs.back().t0, x_start, c.cause, c.constraint, found.t});
+    if (root && !(ta <= root->t && root->t <= tb)) root.reset();
+    return root;
+  }
+
+  /// One arc with a fresh copy of `prototype`. After a drift projection the stepper restarts from a
+  /// fresh copy too: Boost 1.74's bulirsch_stoer_dense_out, re-initialised while its order is at the
+  /// maximum, reads past its cost table in the first step (found by ASan); a fresh copy starts at the
+  /// middle order, where that cannot happen.
+  template <class Stepper> void arc(const Stepper& prototype) {
+    std::optional<Stepper> stepper(prototype);
+    const std::vector<Watch> w = watches(K_, r_.mode, m_.sliding_friction(), slip_);
+    r_.arcs.push_back(Arc<S>{r_.t, r_.t, r_.events.size(), r_.mode, slip_});  // its end moves with each step
+    const auto rhs = flow();
+    const State<S> x_start = r_.x;
     S dt = until_ - r_.t;
     if (o_.max_step > S(0) && o_.max_step < dt) dt = o_.max_step;
     stepper->initialize(join(r_.x), r_.t, S(dt / S(16)));
@@ -193,8 +272,13 @@ template <Model Mdl> class Execution {
                           "at t = " << to_string(found->t) << " the guard keeps mode " << K_.label(r_.mode) << " while its flow's "
                                     << to_string(w[found->watch].cause) << " of '" << K_[w[found->watch].constraint].name
                                     << "' crosses zero at once");
+        State<S> x = dense(found->t);
+        if (auto root = refined(*found, w, x_start, x, ta, tb)) {
+          found->t = root->t;
+          x = std::move(root->x);
+        }
         record_until(next_output, found->t, dense);
-        event(*found, dense(found->t), w, b, dense);
+        event(*found, std::move(x), w, b, dense);
         return;
       }
       for (std::size_t i = 0; i < w.size(); ++i) unarmed[i] = unarmed[i] && !(b.g[i] > b.zero[i]);
@@ -460,6 +544,13 @@ template <Model Mdl> class Execution {
 };
 
 }  // namespace detail
+
+template <Model Mdl>
+std::optional<Root<typename Mdl::Scalar>> arc_root(const Mdl& m, const InputFunction<typename Mdl::Scalar>& u,
+                                                   const RootQuery<typename Mdl::Scalar>& q,
+                                                   const SimulationOptions<typename Mdl::Scalar>& options) {
+  return detail::Execution<Mdl>(m, u, q.t, options).root(q);
+}
 
 template <Model Mdl>
 Simulation<typename Mdl::Scalar> simulate(const Mdl& m, Mode I0, const State<typename Mdl::Scalar>& x0,
