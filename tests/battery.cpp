@@ -409,6 +409,8 @@ template <class S, class Mdl> Outcome check(const Scene& sc, const ModelSpec& sp
   const State<S> x0{parse_vector<S>(sc.q), parse_vector<S>(sc.qd)};
   SimulationOptions<S> o;
   o.tol = parse_scalar<S>(sc.tol);
+  const ExpressionModel<mp50> wide(spec);
+  if constexpr (std::is_same_v<S, double>) o.refine = refinement(wide);  // as `rbhd simulate` runs in double
   const S until = parse_scalar<S>(sc.until);
   // The unit of integration error: the run's tolerance, but never below the scalar's rounding.
   const S err = std::max<S>(o.tol == S(0) ? default_tolerance<S>() : o.tol, Tolerance<S>::relative());

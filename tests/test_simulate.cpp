@@ -160,6 +160,27 @@ TEST(SimulateEventTimes, GrazingRootInDouble) {
   }
 }
 
+// proofs/simulate_method.md (j): the same roots asked again of the model in mp50 from the arc's start
+// (SimulationOptions::refine, what `rbhd simulate` does in double): the arithmetic's error is gone, and the
+// root is the double nearest the exact one of the double start. Measured 1.6e-17 (ε = 1e-6) and 7.6e-17
+// (ε = 1e-9) through the command line (proofs/scripts/event_time_errors.py); bound 2.2e-16, one ulp.
+TEST(SimulateEventTimes, GrazingRootRefinedInMp50) {
+  const auto m = chapter_example<double>();
+  const auto wide = chapter_example<mp50>();
+  for (const char* eps : {"1e-6", "1e-9"}) {
+    SimulationOptions<double> o;
+    const InputFunction<double> u = constant(v2<double>(0, -10));
+    o.refine = refinement(wide, u);
+    const auto x0 = grazing_start(v<double>(eps));
+    const auto r = simulate(m, Mode(), x0, u, 0.5, o);
+    ASSERT_EQ(r.status, SimulationStatus::reached_time) << r.message;
+    ASSERT_FALSE(r.events.empty());
+    EXPECT_GE(r.stats.refinements, 1u);
+    const mp50 vy(x0.qd[1]), t = (vy - sqrt(mp50(vy * vy - 10))) / 10;
+    EXPECT_LE(static_cast<double>(mp50(abs(mp50(r.events[0].t) - t) / t)), 2.2e-16) << "ε = " << eps;
+  }
+}
+
 // proofs/simulate_method.md (h): an impact's snap puts q on the contact to the last bit. In the chapter's
 // §A a floor gap left at rounding's 16ε after t₁ (1.3e-15 with the compensated stepper's dense output)
 // moved t₃ by 3.4e-15 and, through the slide at 0.2 after it (dt₄/dt₃ = 15·4/0.2 = 300), t₄ = 16.1 by

@@ -332,14 +332,39 @@ TEST(SimulateStart, ACornerLiftedInAChainIsNotAnImpactAtOnce) {
 
 /// The impact times of a rocking block (half-width w, half-height h) released at rest on L at tilt θ₀, at
 /// the default tolerance.
-template <class S> Simulation<S> rock(const char* w, const char* h, const char* theta0, const S& until) {
+/// With `refined` (double), ill-conditioned roots are asked again of the model in mp50, as the command
+/// line does (SimulationOptions::refine).
+template <class S> Simulation<S> rock(const char* w, const char* h, const char* theta0, const S& until, bool refined = false) {
   using std::cos;
   using std::sin;
   const ModelSpec spec = load_model(model_path("rocking_block.json"), {{"w", w}, {"h", h}});
   const S theta = v<S>(theta0), half_width = v<S>(w), half_height = v<S>(h);
   const State<S> x0{vs<S>({S(0), S(half_width * sin(theta) + half_height * cos(theta)), theta}), vs<S>({S(0), S(0), S(0)})};
-  return simulate(ExpressionModel<S>(spec), spec.K.mode({"L", "Lt"}), x0, {}, until);
+  SimulationOptions<S> o;
+  const ExpressionModel<mp50> wide(spec);
+  if constexpr (std::is_same_v<S, double>) {
+    if (refined) o.refine = refinement(wide);
+  }
+  return simulate(ExpressionModel<S>(spec), spec.K.mode({"L", "Lt"}), x0, {}, until, o);
 }
+
+// rocking_quadrature.py 0.5 1 0.1 (60 digits)
+const std::vector<const char*> block_times{
+    "0.2863055496181893606793236355221188497812390780133936534", "0.6552270496432814177978067769327138954478528245048725337",
+    "0.9047600574018229508906303829022453576711677371367156669", "1.0767219536691614223360067522024212336448602411042604913",
+    "1.1962061919981414803875161183618446183494056158478234954", "1.2795466640292700382063721290080431164582902915411741078",
+    "1.3377836659248673492526627067099327879314328924068384997", "1.3785149864441241889566790747027636672237894517467854695",
+    "1.4070150787820784711781224164813483129488801030513861889", "1.4269610899237625912142541308876122699619969312726273882",
+    "1.4409219081946961608182592167424952446522594468241303029", "1.4506940045139527139255043231644900950384470567628040317"};
+// rocking_quadrature.py 0.3 1.2 0.2 (80 working digits: these 50 digits agree with 60 to 1e-46), a slender
+// block (Housner's ratio 0.912)
+const std::vector<const char*> slender_times{
+    "0.9763150501977092489949995442924929612868834166321", "2.1710839623249246359995407719664101946896719827819",
+    "3.1162466345780507349328345950527627576609349810655", "3.908465936606380514491857929125062614526104690862",
+    "4.5907488693512134453026023052649642826733429545111", "5.1876996082349399313241411850064562355398807302603",
+    "5.7153710556804168398422268097913491742696170091727", "6.1851322331062275763365691345051509574488323860629",
+    "6.6055005228150528838747884293768734810958504274333", "6.983122614550278694048741955519669943803244164866",
+    "7.32334729382226299185281141072470957691836712951", "7.6305824420285549911876386295958770061810190772155"};
 
 /// Every event time of r within `bound` relative of the references, and at least `least` of them.
 template <class S>
@@ -364,35 +389,19 @@ void expect_times(const char* scene, const Simulation<S>& r, const std::vector<c
 // over the first two impacts: 1.0e-46 and 7.5e-42).
 TEST(SimulateEventTimes, RockingBlocksInDouble) {
   using S = double;
-  expect_times("block", rock<S>("1/2", "1", "0.1", 1.46),
-               {"0.2863055496181893606793236355221188497812390780133936534",
-                "0.6552270496432814177978067769327138954478528245048725337",
-                "0.9047600574018229508906303829022453576711677371367156669",
-                "1.0767219536691614223360067522024212336448602411042604913",
-                "1.1962061919981414803875161183618446183494056158478234954",
-                "1.2795466640292700382063721290080431164582902915411741078",
-                "1.3377836659248673492526627067099327879314328924068384997",
-                "1.3785149864441241889566790747027636672237894517467854695",
-                "1.4070150787820784711781224164813483129488801030513861889",
-                "1.4269610899237625912142541308876122699619969312726273882",
-                "1.4409219081946961608182592167424952446522594468241303029",
-                "1.4506940045139527139255043231644900950384470567628040317"}, 6, "4e-14");
-  // rocking_quadrature.py 0.3 1.2 0.2 (80 working digits: these 50 digits agree with 60 to 1e-46), a slender
-  // block (Housner's ratio 0.912); measured 2.4e-15, 6.6e-15, 9.5e-15, 1.2e-14 (odeint's Dormand–Prince:
-  // 5.5e-15, 5.8e-14, 3.7e-14, 2.3e-14)
-  expect_times("slender_block", rock<S>("3/10", "6/5", "0.2", 4.0),
-               {"0.9763150501977092489949995442924929612868834166321",
-                "2.1710839623249246359995407719664101946896719827819",
-                "3.1162466345780507349328345950527627576609349810655",
-                "3.908465936606380514491857929125062614526104690862",
-                "4.5907488693512134453026023052649642826733429545111",
-                "5.1876996082349399313241411850064562355398807302603",
-                "5.7153710556804168398422268097913491742696170091727",
-                "6.1851322331062275763365691345051509574488323860629",
-                "6.6055005228150528838747884293768734810958504274333",
-                "6.983122614550278694048741955519669943803244164866",
-                "7.32334729382226299185281141072470957691836712951",
-                "7.6305824420285549911876386295958770061810190772155"}, 4, "5e-14");
+  expect_times("block", rock<S>("1/2", "1", "0.1", 1.46), block_times, 6, "4e-14");
+  // measured 2.4e-15, 6.6e-15, 9.5e-15, 1.2e-14 (odeint's Dormand–Prince: 5.5e-15, 5.8e-14, 3.7e-14, 2.3e-14)
+  expect_times("slender_block", rock<S>("3/10", "6/5", "0.2", 4.0), slender_times, 4, "5e-14");
+}
+
+// proofs/simulate_method.md (j): the same blocks with their ill-conditioned roots asked again in mp50 from
+// each arc's start (what `rbhd simulate` does by default in double). Measured: the block ≤ 5.1e-16 over
+// its 12 impacts, the slender block ≤ 8.6e-16 over 12 (until 7.7); the bound is the 2e-15.
+TEST(SimulateEventTimes, RockingBlocksRefinedToTheLastDigits) {
+  expect_times("block_refined", rock<double>("1/2", "1", "0.1", 1.46, true), block_times, 12, "2e-15");
+  const auto slender = rock<double>("3/10", "6/5", "0.2", 7.7, true);
+  expect_times("slender_block_refined", slender, slender_times, 12, "2e-15");
+  EXPECT_GE(slender.stats.refinements, 12u);
 }
 
 // The pendulum on the wall released from rest at θ = −4/5 hits the wall at sin θ = 1/2, stops and lifts

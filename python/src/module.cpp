@@ -133,7 +133,7 @@ PYBIND11_MODULE(rbhd, m) {
            },
            "mode"_a, "q"_a, "qd"_a,
            "The execution from (mode, q, qd): {events, arcs, status, message, final, stats, ...}; keywords "
-           "until (required), u, t, tol, max_step, output_step, samples, max_events, drift, zeno, zeno_width, "
+           "until (required), u, t, tol, max_step, output_step, samples, max_events, drift, zeno, zeno_width, refine, "
            "trajectory, scalar.")
       .def("compare",
            [](Model& s, py::handle candidate, const py::kwargs& o) {

@@ -137,3 +137,22 @@ def test_one_model_shared_by_threads(chapter):
     for t in threads:
         t.join()
     assert len(results) == 60 and all(r == expected for r in results)
+
+
+def test_ill_conditioned_roots_are_asked_again_in_mp50(chapter):
+    """A grazing approach whose gap falls at 1.4e-4 at the root (README "Event times", proofs/simulate_method.md
+    (j)): by default the root is asked again of the model in mp50 and is the double nearest the exact root
+    t₋ = (v − √(v² − 10))/10 of the double start; with refine=False it is the dense output's (2.1e-12 off)."""
+    import decimal
+    import math
+    vy = math.sqrt(20 * (0.5 + 1e-9))
+    with decimal.localcontext() as c:
+        c.prec = 50
+        v = Decimal(vy)
+        exact = (v - (v * v - 10).sqrt()) / 10
+        error = lambda a: abs(Decimal(a["events"][0]["t"]) - exact) / exact
+        refined = chapter.simulate([], [0, 0.5], [0, vy], u=[0, -10], until=0.5)
+        plain = chapter.simulate([], [0, 0.5], [0, vy], u=[0, -10], until=0.5, refine=False)
+        assert refined["stats"]["refinements"] >= 1 and plain["stats"]["refinements"] == 0
+        assert error(refined) <= Decimal("2.2e-16")
+        assert error(plain) > Decimal("1e-14")

@@ -77,7 +77,7 @@ template <class S, class R, class W> void guard_op(Context& c, const R& r, W& w)
 template <class S, class R, class W> void simulate_op(Context& c, const R& r, W& w);
 /// Ill-conditioned roots of a double execution asked again of the same model in mp50, from the arc's
 /// start in double (SimulationOptions::refine; op_simulate.cpp).
-RootRefinement<double> refinement_in_mp50(Context& c, InputFunction<double> u);
+RootRefinement<double> refinement_in_mp50(Context& c, const InputFunction<double>& u);
 /// A candidate trajectory against the reference (src/oracle/op_compare.cpp); JSON requests only.
 template <class S> void compare_op(Context& c, const JsonRequest& r, AnswerWriter& w);
 /// Model validation (src/model_check.cpp).

@@ -128,18 +128,12 @@ template <class S, class W> void write_simulation(W& w, const Names& n, const Si
 
 }  // namespace
 
-RootRefinement<double> refinement_in_mp50(Context& c, InputFunction<double> u) {
-  return [&c, u](const RootQuery<double>& q) -> std::optional<Root<double>> {
-    const auto wide = [](const Vec<double>& v) { return Vec<mp50>(v.cast<mp50>()); };
-    const InputFunction<mp50> u_wide =
-        u ? InputFunction<mp50>([u, wide](const mp50& t) { return wide(u(static_cast<double>(t))); }) : InputFunction<mp50>();
-    const RootQuery<mp50> w{q.mode, q.slip, mp50(q.t0), State<mp50>{wide(q.x0.q), wide(q.x0.qd)}, q.cause, q.constraint, mp50(q.t)};
-    SimulationOptions<mp50> o;
-    o.tol = mp50(1e-30);  // the root to about 30 digits: far more than a double's
-    const auto root = c.with_model<mp50>([&](const auto& m) { return arc_root(m, u_wide, w, o); });
-    if (!root) return std::nullopt;
-    return Root<double>{static_cast<double>(root->t), State<double>{root->x.q.template cast<double>(), root->x.qd.template cast<double>()}};
-  };
+RootRefinement<double> refinement_in_mp50(Context& c, const InputFunction<double>& u) {
+  return widened<mp50>([&c, u_wide = widened<mp50>(u)](const RootQuery<mp50>& q) {
+    SimulationOptions<mp50> o;  // the mp50 model is built at the first root asked, not before
+    o.tol = refinement_tolerance<mp50>();
+    return c.with_model<mp50>([&](const auto& m) { return arc_root(m, u_wide, q, o); });
+  });
 }
 
 /// The execution from (mode, q, qd) at t with the constant input u, until `until`.

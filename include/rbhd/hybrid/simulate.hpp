@@ -157,6 +157,40 @@ std::optional<Root<typename Mdl::Scalar>> arc_root(const Mdl& m, const InputFunc
                                                    const RootQuery<typename Mdl::Scalar>& q,
                                                    const SimulationOptions<typename Mdl::Scalar>& options = {});
 
+/// A refinement for double executions that asks each root again in the wider scalar W: `ask` answers
+/// the query in W (e.g. arc_root with the same model in W). The query is the double one exactly; the
+/// root and its state are rounded to double.
+template <class W>
+RootRefinement<double> widened(std::function<std::optional<Root<W>>(const RootQuery<W>&)> ask) {
+  return [ask = std::move(ask)](const RootQuery<double>& q) -> std::optional<Root<double>> {
+    const auto wide = [](const Vec<double>& v) { return Vec<W>(v.template cast<W>()); };
+    const auto root = ask(RootQuery<W>{q.mode, q.slip, W(q.t0), State<W>{wide(q.x0.q), wide(q.x0.qd)}, q.cause, q.constraint, W(q.t)});
+    if (!root) return std::nullopt;
+    return Root<double>{static_cast<double>(root->t),
+                        State<double>{root->x.q.template cast<double>(), root->x.qd.template cast<double>()}};
+  };
+}
+
+/// A double input read in W (t rounded to double); empty stays empty (u = 0).
+template <class W> InputFunction<W> widened(const InputFunction<double>& u) {
+  if (!u) return {};
+  return [u](const W& t) { return Vec<W>(u(static_cast<double>(t)).template cast<W>()); };
+}
+
+/// The refinement's tolerance in W: 1e-30, about 30 digits, far more than a double's 16.
+template <class W> W refinement_tolerance() { return W(1e-30); }
+
+/// Ill-conditioned roots of a double execution asked again of `wide`, the same model in a wider scalar
+/// (mp50), with input u, at refinement_tolerance: what `rbhd simulate` does in double.
+template <Model Wide> RootRefinement<double> refinement(const Wide& wide, const InputFunction<double>& u = {}) {
+  using W = typename Wide::Scalar;
+  return widened<W>([&wide, uw = widened<W>(u)](const RootQuery<W>& q) {
+    SimulationOptions<W> o;
+    o.tol = refinement_tolerance<W>();
+    return arc_root(wide, uw, q, o);
+  });
+}
+
 /// The accumulation time of event instants t_1 < t_2 < … if their last `window` intervals shrink
 /// geometrically (each ratio Δ_{k+1}/Δ_k in (0, 0.99]), else nothing: the point estimate
 /// t_n + Δ_n r/(1 − r) with r the geometric mean of the window's ratios.
