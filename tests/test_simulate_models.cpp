@@ -356,15 +356,16 @@ const std::vector<const char*> block_times{
     "1.3377836659248673492526627067099327879314328924068384997", "1.3785149864441241889566790747027636672237894517467854695",
     "1.4070150787820784711781224164813483129488801030513861889", "1.4269610899237625912142541308876122699619969312726273882",
     "1.4409219081946961608182592167424952446522594468241303029", "1.4506940045139527139255043231644900950384470567628040317"};
-// rocking_quadrature.py 0.3 1.2 0.2 (80 working digits: these 50 digits agree with 60 to 1e-46), a slender
-// block (Housner's ratio 0.912)
+// rocking_quadrature.py 0.3 1.2 0.2 at 130 working digits (100 agree with it to 9e-50), a slender block
+// (Housner's ratio 0.912). The list before (80 working digits) was itself off by 3.0e-43 and 7.5e-42 at
+// the first two impacts: that was the "error" of the mp50 runs measured against it.
 const std::vector<const char*> slender_times{
-    "0.9763150501977092489949995442924929612868834166321", "2.1710839623249246359995407719664101946896719827819",
-    "3.1162466345780507349328345950527627576609349810655", "3.908465936606380514491857929125062614526104690862",
-    "4.5907488693512134453026023052649642826733429545111", "5.1876996082349399313241411850064562355398807302603",
-    "5.7153710556804168398422268097913491742696170091727", "6.1851322331062275763365691345051509574488323860629",
-    "6.6055005228150528838747884293768734810958504274333", "6.983122614550278694048741955519669943803244164866",
-    "7.32334729382226299185281141072470957691836712951", "7.6305824420285549911876386295958770061810190772155"};
+    "0.97631505019770924899499954429249296128688371238281", "2.17108396232492463599954077196641019468968836349607",
+    "3.11624663457805073493283459505276275766117069964757", "3.90846593660638051449185792912506261452643586623803",
+    "4.59074886935121344530260230526496428267378567559083", "5.18769960823493993132414118500645623554045725633321",
+    "5.71537105568041683984222680979134917427032990467649", "6.18513223310622757633656913450515095744954482564506",
+    "6.60550052281505288387478842937687348109672461061689", "6.98312261455027869404874195551966994380425622476621",
+    "7.32334729382226299185281141072470957691939420635030", "7.63058244202855499118763862959587700618211362787881"};
 
 /// Every event time of r within `bound` relative of the references, and at least `least` of them.
 template <class S>
@@ -385,8 +386,8 @@ void expect_times(const char* scene, const Simulation<S>& r, const std::vector<c
 // relative in double and 1e-45 in mp50. With the compensated Dormand–Prince (rbhd/core/dormand_prince.hpp)
 // and the impacts snapped to the last bit the double errors are 1.3e-15 at the first impact, growing to
 // 2.0e-14 at the 11th and 12th (3.0e-13 with odeint's uncompensated one; 1.3e-14 compensated without the
-// snap): the bounds hold them with a margin of 2 to 3, so that a change that makes them worse fails. In double only: the mp50 runs take minutes (measured with this test typed on mp50
-// over the first two impacts: 1.0e-46 and 7.5e-42).
+// snap): the bounds hold them with a margin of 2 to 3, so that a change that makes them worse fails. In double only here: the block in mp50 (this test typed on mp50, first two
+// impacts) measured 1.0e-46; the slender block's mp50 run is SlenderBlockInMp50.
 TEST(SimulateEventTimes, RockingBlocksInDouble) {
   using S = double;
   expect_times("block", rock<S>("1/2", "1", "0.1", 1.46), block_times, 6, "4e-14");
@@ -402,6 +403,13 @@ TEST(SimulateEventTimes, RockingBlocksRefinedToTheLastDigits) {
   const auto slender = rock<double>("3/10", "6/5", "0.2", 7.7, true);
   expect_times("slender_block_refined", slender, slender_times, 12, "2e-15");
   EXPECT_GE(slender.stats.refinements, 12u);
+}
+
+// proofs/simulate_method.md (h): the slender block's first two impacts in mp50 at the default tolerance
+// (1e-47), against the 130-digit quadrature; measured 4.3e-47 and 1.8e-46 (t = 0.976…, 2.171…); the bound
+// is the 1e-45. About 30 s: Bulirsch–Stoer in mp50 over 2.2 s of rocking.
+TEST(SimulateEventTimes, SlenderBlockInMp50) {
+  expect_times("slender_block_mp50", rock<mp50>("3/10", "6/5", "0.2", v<mp50>("2.2")), slender_times, 2, "1e-45");
 }
 
 // The pendulum on the wall released from rest at θ = −4/5 hits the wall at sin θ = 1/2, stops and lifts

@@ -42,7 +42,9 @@ def test_simulate_the_chapters_execution(chapter):
     a = chapter.simulate([], [0, 0], [1, 0], u=[0, -10], until=20)
     assert a["status"] == "reached_time" and a["message"] == ""
     assert [(e["from"], e["to"]) for e in a["events"]] == [([], ["3"]), (["3"], ["2"]), (["2"], ["3"]), (["3"], ["3", "4"])]
-    assert [e["t"] for e in a["events"]] == [0.44721359549995787, 1.0, 1.0999999999999999, 16.100000000000033]
+    # the doubles nearest 1/√5, 1 and 1.1, and one ulp below 16.1 (proofs/simulate_method.md (j): the roots
+    # asked again in mp50)
+    assert [e["t"] for e in a["events"]] == [0.4472135954999579, 1.0, 1.1, 16.099999999999998]
     assert math.isclose(a["events"][0]["t"], 1 / math.sqrt(5), rel_tol=1e-15)
     assert a["final"] == {"mode": ["3", "4"], "q": [-2.0, -1.0], "qd": [0.0, 0.0], "t": 20.0}
-    assert a["stats"]["events"] == 4 and a["stats"]["steps"] == 10
+    assert a["stats"]["events"] == 4 and a["stats"]["steps"] == 9

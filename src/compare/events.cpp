@@ -99,7 +99,10 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
       if (v1 > v0) t = std::clamp(c.t[k] - v0 * (c.t[k + 1] - c.t[k]) / (v1 - v0), c.t[previous], c.t[k]);
     }
     const double te = t.value_or(c.t[k]);
-    if (!events.empty() && events.back().t == te && !events.back().bounce) events.back().to = to, events.back().touched = events.back().touched | to;  // a chain
+    // A chain: at the previous event's instant, to the rounding of an extrapolated time (the liftoff
+    // after a plastic impact read back from the rows after it lands an ulp or two off the jump's t).
+    const auto same_instant = [&](double a) { return std::abs(te - a) <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(a)); };
+    if (!events.empty() && same_instant(events.back().t) && !events.back().bounce) events.back().to = to, events.back().touched = events.back().touched | to;
     else events.push_back({te, k, from, to, false, to});
     previous = k;
   }

@@ -176,10 +176,13 @@ template <class S> void compare_op(Context& c, const JsonRequest& r, AnswerWrite
         auto e = std::make_shared<ExpressionModel<double>>(c.spec);
         m.potential = [e](const Vec<double>& q) { return e->potential(q); };
       }
-      m.simulate = [&model, &c, u_of](Mode I, const State<double>& x0, double t0, double until) {
+      m.simulate = [&model, &c, u_of, given](Mode I, const State<double>& x0, double t0, double until) {
         SimulationOptions<double> so;
         so.zeno = ZenoPolicy::continue_past;
-        so.refine = refinement_in_mp50(c, u_of);  // ground truth: ill-conditioned roots to the last digit
+        // Ground truth: ill-conditioned roots to the last digit, under a constant input. A per-row input
+        // is piecewise linear, and Bulirsch–Stoer in mp50 crawls over each kink of it (a minute for the
+        // test's 400 rows): its roots are the dense output's.
+        if (!given) so.refine = refinement_in_mp50(c, u_of);
         return simulate(model, I, x0, u_of, until, so, t0);
       };
       write_tree(answer(compare(m, cand, o), c.spec, o, !cand.u.empty(), r.flag("trajectory", false) ? &cand : nullptr), w);

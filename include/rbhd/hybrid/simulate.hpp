@@ -177,8 +177,10 @@ template <class W> InputFunction<W> widened(const InputFunction<double>& u) {
   return [u](const W& t) { return Vec<W>(u(static_cast<double>(t)).template cast<W>()); };
 }
 
-/// The refinement's tolerance in W: 1e-30, about 30 digits, far more than a double's 16.
-template <class W> W refinement_tolerance() { return W(1e-30); }
+/// The refinement's tolerance in W: 1e-24, eight digits beyond a double's. Measured on the slender block's
+/// 12 impacts (proofs/simulate_method.md (j)): 1e-30 gives the same doubles in 1.7 times the time, 1e-20
+/// moves the 12th impact by 5e-16.
+template <class W> W refinement_tolerance() { return W(1e-24); }
 
 /// Ill-conditioned roots of a double execution asked again of `wide`, the same model in a wider scalar
 /// (mp50), with input u, at refinement_tolerance: what `rbhd simulate` does in double.

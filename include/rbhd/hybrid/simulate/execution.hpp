@@ -277,7 +277,8 @@ template <Model Mdl> class Execution {
           found->t = root->t;
           x = std::move(root->x);
         }
-        record_until(next_output, found->t, dense);
+        // The output up to the event ends with the event's own state (the refined one, if asked again).
+        record_until(next_output, found->t, [&](const S& t) { return t == found->t ? x : dense(t); });
         event(*found, std::move(x), w, b, dense);
         return;
       }
