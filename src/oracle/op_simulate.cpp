@@ -129,11 +129,8 @@ template <class S, class W> void write_simulation(W& w, const Names& n, const Si
 }  // namespace
 
 RootRefinement<double> refinement_in_mp50(Context& c, const InputFunction<double>& u) {
-  return widened<mp50>([&c, u_wide = widened<mp50>(u)](const RootQuery<mp50>& q) {
-    SimulationOptions<mp50> o;  // the mp50 model is built at the first root asked, not before
-    o.tol = refinement_tolerance<mp50>();
-    return c.with_model<mp50>([&](const auto& m) { return arc_root(m, u_wide, q, o); });
-  });
+  // The mp50 model is built at the first root asked, not before (start-up).
+  return [&c, u](const RootQuery<double>& q) { return c.with_model<mp50>([&](const auto& m) { return refinement(m, u)(q); }); };
 }
 
 /// The execution from (mode, q, qd) at t with the constant input u, until `until`.

@@ -181,6 +181,8 @@ template <class W> InputFunction<W> widened(const InputFunction<double>& u) {
 /// 12 impacts (proofs/simulate_method.md (j)): 1e-30 gives the same doubles in 1.7 times the time, 1e-20
 /// moves the 12th impact by 5e-16.
 template <class W> W refinement_tolerance() { return W(1e-24); }
+/// Steps a refinement may take before it gives up and the root found stays (a few dozen are usual).
+inline constexpr std::size_t refinement_max_steps = 20'000;
 
 /// Ill-conditioned roots of a double execution asked again of `wide`, the same model in a wider scalar
 /// (mp50), with input u, at refinement_tolerance: what `rbhd simulate` does in double.
@@ -189,6 +191,7 @@ template <Model Wide> RootRefinement<double> refinement(const Wide& wide, const 
   return widened<W>([&wide, uw = widened<W>(u)](const RootQuery<W>& q) {
     SimulationOptions<W> o;
     o.tol = refinement_tolerance<W>();
+    o.max_steps = refinement_max_steps;
     return arc_root(wide, uw, q, o);
   });
 }

@@ -204,7 +204,12 @@ template <Model Mdl> class Execution {
     const S moved = p.zero[found.watch] / S(1024) / abs_value(p.dg[found.watch]);  // ε·scale/|rate|
     if (!(moved > eps / S(4) * abs_value(found.t))) return std::nullopt;
     ++r_.stats.refinements;
-    std::optional<Root<S>> root = o_.refine(RootQuery<S>{r_.mode, slip_, r_.arcs.back().t0, x_start, c.cause, c.constraint, found.t});
+    std::optional<Root<S>> root;
+    try {
+      root = o_.refine(RootQuery<S>{r_.mode, slip_, r_.arcs.back().t0, x_start, c.cause, c.constraint, found.t});
+    } catch (const std::exception&) {
+      root.reset();  // the wider model cannot follow the arc (e.g. singular there): the root found stays
+    }
     if (root && !(ta <= root->t && root->t <= tb)) root.reset();
     return root;
   }
