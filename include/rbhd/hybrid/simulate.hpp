@@ -149,9 +149,11 @@ Simulation<typename Mdl::Scalar> simulate(const Mdl& m, Mode I0, const State<typ
                                           const SimulationOptions<typename Mdl::Scalar>& options = {},
                                           const typename Mdl::Scalar& t0 = typename Mdl::Scalar(0));
 
-/// The root of q's watch on F_{q.mode} from q.x0 at q.t0: Newton's method from q.t on the dense output
-/// of this scalar's stepper at options.tol (the refinement of SimulationOptions::refine, in the wider
-/// scalar). Nothing if Newton's steps leave the step that holds q.t or do not settle.
+/// The root of q's watch on F_{q.mode} from q.x0 at q.t0 (the refinement of SimulationOptions::refine,
+/// in the wider scalar): q.x0 projected onto q.mode's manifold, this scalar's stepper at options.tol to
+/// 1e-9 (1 + |q.t|) before q.t, then Newton's method from q.t on one Runge–Kutta 4 step from there to
+/// each iterate. Nothing if the stepper takes more than options.max_steps, or Newton's steps leave
+/// that window or do not settle within 16.
 template <Model Mdl>
 std::optional<Root<typename Mdl::Scalar>> arc_root(const Mdl& m, const InputFunction<typename Mdl::Scalar>& u,
                                                    const RootQuery<typename Mdl::Scalar>& q,
