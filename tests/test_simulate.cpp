@@ -177,7 +177,7 @@ TEST(SimulateEventTimes, GrazingRootRefinedInMp50) {
     ASSERT_FALSE(r.events.empty());
     EXPECT_GE(r.stats.refinements, 1u);
     const mp50 vy(x0.qd[1]), t = (vy - sqrt(mp50(vy * vy - 10))) / 10;
-    EXPECT_LE(static_cast<double>(mp50(abs(mp50(r.events[0].t) - t) / t)), 2.2e-16) << "ε = " << eps;
+    EXPECT_LE(static_cast<double>(mp50(abs(mp50(r.events[0].t) - t) / t)), std::numeric_limits<double>::epsilon()) << "ε = " << eps;
   }
 }
 

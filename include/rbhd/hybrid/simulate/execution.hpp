@@ -201,7 +201,7 @@ template <Model Mdl> class Execution {
     if (!o_.refine || !has_derivative(c)) return std::nullopt;
     const Probe<S> p = probe_at(found.t, x, w);
     const S eps = S(std::numeric_limits<S>::epsilon());
-    const S moved = p.zero[found.watch] / S(1024) / abs_value(p.dg[found.watch]);  // ε·scale/|rate|
+    const S moved = p.zero[found.watch] / Tolerance<S>::relative() * eps / abs_value(p.dg[found.watch]);  // ε·scale/|rate|
     if (!(moved > eps / S(4) * abs_value(found.t))) return std::nullopt;
     ++r_.stats.refinements;
     std::optional<Root<S>> root;
