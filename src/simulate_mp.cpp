@@ -1,4 +1,4 @@
-// `simulate` for polyhedral models in mp50 and mp100 (Bulirsch–Stoer).
+// `simulate` for polyhedral models in mp50 and mp100 (Gragg–Bulirsch–Stoer extrapolation).
 #include "rbhd/model/polyhedral.hpp"
 #include "simulate_instantiate.hpp"
 

@@ -19,6 +19,7 @@ add_executable(rbhd_tests
   test_expression.cpp
   test_friction.cpp
   test_simulate.cpp
+  test_extrapolation.cpp
   test_explain.cpp)
 target_link_libraries(rbhd_tests PRIVATE rbhd_testing)
 target_compile_options(rbhd_tests PRIVATE ${RBHD_WARNINGS})

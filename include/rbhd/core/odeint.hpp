@@ -3,6 +3,7 @@
 #pragma once
 
 #include "rbhd/core/dormand_prince.hpp"
+#include "rbhd/core/extrapolation.hpp"
 #include "rbhd/core/scalar.hpp"
 
 #include <boost/numeric/odeint.hpp>
@@ -49,15 +50,15 @@ template <class S> std::pair<Vec<S>, Vec<S>> odeint_split(const std::vector<S>& 
 }
 
 /// Calls `f` with a dense-output stepper for the state type std::vector<S>: Dormand–Prince 5(4) in
-/// double, with compensated accumulation of the state and exact step ends (rbhd/core/dormand_prince.hpp); Bulirsch–Stoer (extrapolation, variable order) in mp50 and mp100, where an order-5 method
-/// would need millions of steps for tolerances of 1e-30 and below. `max_step` 0 means no limit.
+/// double, with compensated accumulation of the state and exact step ends (rbhd/core/dormand_prince.hpp);
+/// Gragg–Bulirsch–Stoer extrapolation with up to 16 columns (order 32) in mp50 and mp100
+/// (rbhd/core/extrapolation.hpp), where an order-5 method would need millions of steps for tolerances
+/// of 1e-30 and below. `max_step` 0 means no limit.
 template <class S, class F> void with_dense_stepper(const S& tol, const S& max_step, F&& f) {
-  using namespace boost::numeric::odeint;
-  using V = std::vector<S>;
   if constexpr (std::is_same_v<S, double>) {
     f(CompensatedDormandPrince<S>(tol, max_step));
   } else {
-    f(bulirsch_stoer_dense_out<V, S, V, S>(tol, tol, S(1), S(1), max_step));
+    f(Extrapolation<S>(tol, max_step));
   }
 }
 

@@ -7,7 +7,7 @@
 //  - locate.hpp      their crossings on a step's dense output, grazing dips included;
 //  - projection.hpp  the state kept on the manifold of the current mode (a_I = 0, A_I qd = 0);
 //  - zeno.hpp        accumulating impacts: a bracket of t∞, and the limit to continue from;
-//  - rbhd/core/odeint.hpp  the steppers (Dormand–Prince 5(4) in double, Bulirsch–Stoer in mp50/mp100).
+//  - rbhd/core/odeint.hpp  the steppers (Dormand–Prince 5(4) in double, extrapolation in mp50/mp100).
 //
 // Tolerance policy (docs/conventions.md §6): the start state is a user's input and is checked strictly (D_I0 with
 // the scale-relative tolerance of docs/conventions.md §7). Every later state is the simulator's own: it is
@@ -75,7 +75,7 @@ template <class S> struct SimulationOptions {
   /// Drift of a_I = 0, A_I qd = 0 allowed after a step, in units of tol; 0: project whenever it is
   /// beyond rounding. Default 0 in double (a restart costs Dormand–Prince one evaluation, and a drift
   /// of the size of tol would cost event times their last digits), 1 in mp50/mp100 (a restart costs
-  /// Bulirsch–Stoer its order; their tolerances are far below the digits asked of them).
+  /// the extrapolation its order; their tolerances are far below the digits asked of them).
   S drift = std::is_same_v<S, double> ? S(0) : S(1);
   S output_step = S(0);        ///< dense output every output_step (0: the end of each step)
   bool record = true;          ///< keep the trajectory samples

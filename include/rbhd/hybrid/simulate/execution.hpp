@@ -215,9 +215,7 @@ template <Model Mdl> class Execution {
   }
 
   /// One arc with a fresh copy of `prototype`. After a drift projection the stepper restarts from a
-  /// fresh copy too: Boost 1.74's bulirsch_stoer_dense_out, re-initialised while its order is at the
-  /// maximum, reads past its cost table in the first step (found by ASan); a fresh copy starts at the
-  /// middle order, where that cannot happen.
+  /// fresh copy too, so no step-size or order history crosses a jump of the state.
   template <class Stepper> void arc(const Stepper& prototype) {
     std::optional<Stepper> stepper(prototype);
     const std::vector<Watch> w = watches(K_, r_.mode, m_.sliding_friction(), slip_);
@@ -297,7 +295,7 @@ template <Model Mdl> class Execution {
         return;
       }
       // Drift of a_I(q) = 0 and A_I qd = 0 within the tolerance is the integration error itself and
-      // is left (restarting costs Bulirsch–Stoer its order); beyond it the state is projected and
+      // is left (restarting costs the extrapolation its order); beyond it the state is projected and
       // the stepper restarts from the projected state.
       State<S> x = split(stepper->current_state());
       const S allowed_q = o_.drift * o_.tol * (S(1) + Projector<Mdl>::size_of(x.q));
