@@ -406,8 +406,8 @@ TEST(SimulateEventTimes, RockingBlocksRefinedToTheLastDigits) {
 }
 
 // proofs/simulate_method.md (h): the slender block's first two impacts in mp50 at the default tolerance
-// (1e-47), against the 130-digit quadrature; measured 4.3e-47 and 1.8e-46 (t = 0.976…, 2.171…); the bound
-// is the 1e-45. About 30 s: Bulirsch–Stoer in mp50 over 2.2 s of rocking.
+// (1e-47), against the 130-digit quadrature; measured ≤ 1.0e-47 (t = 0.976…, 2.171…; 4.3e-47 and 1.8e-46
+// with Boost's Bulirsch–Stoer); the bound is the 1e-45. About 16 s: mp50 over 2.2 s of rocking.
 TEST(SimulateEventTimes, SlenderBlockInMp50) {
   expect_times("slender_block_mp50", rock<mp50>("3/10", "6/5", "0.2", v<mp50>("2.2")), slender_times, 2, "1e-45");
 }
