@@ -22,8 +22,9 @@ template <> struct extract_value_type<rbhd::mp100, void> { using type = rbhd::mp
 namespace rbhd::detail {
 
 /// The integration tolerance of an execution when the caller gives none (see README, "Event times"):
-/// a few hundred ε, the tightest at which each stepper still converges in its scalar, so the event
-/// times carry the arithmetic's error and not the integration's.
+/// 4.5ε in double (the tightest at which Dormand–Prince converges there) and about 1,800ε in mp50 and
+/// mp100 (where the extrapolation still uses its high columns), so the event times carry the
+/// arithmetic's error and not the integration's.
 template <class S> S default_simulation_tolerance() {
   if constexpr (std::is_same_v<S, double>) return 1e-15;
   else if constexpr (std::is_same_v<S, mp50>) return S("1e-47");
