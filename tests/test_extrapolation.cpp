@@ -56,31 +56,30 @@ template <class S> Integration oscillator(const S& tol, const S& T) {
   return r;
 }
 
-// Over a period, at every tolerance a user may ask for in each scalar, the defaults included: the
-// error stays within 10 tol at the end and at 7 points inside every step (measured at most 5.4 tol at
-// mp100's 1e-97 over three periods; the error per step is controlled, so it adds up over the steps).
-TEST(Extrapolation, OscillatorMeetsTheToleranceInMp50) {
-  for (const char* tol : {"1e-20", "1e-30", "1e-40", "1e-47"}) {
-    const Integration r = oscillator<mp50>(mp50(tol), mp50(7));
-    EXPECT_TRUE(r.ends_exact) << tol;
-    EXPECT_LT(r.end_error, 10) << "mp50 tol " << tol;
-    EXPECT_LT(r.dense_error, 10) << "mp50 tol " << tol;
+/// Over a period at each of `tolerances`: the step ends exact, the error within 10 tol at the end and at
+/// 7 points inside every step (measured at most 5.4 tol at mp100's 1e-97 over three periods; the error
+/// per step is controlled, so it adds up over the steps). Returns the steps at the last tolerance.
+template <class S> std::size_t expect_tolerances_met(const std::vector<const char*>& tolerances) {
+  std::size_t steps = 0;
+  for (const char* tol : tolerances) {
+    const Integration r = oscillator<S>(S(tol), S(7));
+    EXPECT_TRUE(r.ends_exact) << ScalarTraits<S>::name << " tol " << tol;
+    EXPECT_LT(r.end_error, 10) << ScalarTraits<S>::name << " tol " << tol;
+    EXPECT_LT(r.dense_error, 10) << ScalarTraits<S>::name << " tol " << tol;
+    steps = r.steps;
   }
+  return steps;
 }
+
+// Every tolerance a user may ask for in each scalar, the defaults (1e-47, 1e-97) last.
+TEST(Extrapolation, OscillatorMeetsTheToleranceInMp50) { expect_tolerances_met<mp50>({"1e-20", "1e-30", "1e-40", "1e-47"}); }
 
 // The same in mp100, and the reason for the stepper: at the default 1e-97 a period takes fewer than
 // 1,500 steps (Boost.Odeint's Bulirsch–Stoer, at most order 16, took steps about 100 times shorter).
 TEST(Extrapolation, OscillatorMeetsTheToleranceInMp100WithLongSteps) {
-  for (const char* tol : {"1e-30", "1e-60", "1e-80", "1e-97"}) {
-    const Integration r = oscillator<mp100>(mp100(tol), mp100(7));
-    EXPECT_TRUE(r.ends_exact) << tol;
-    EXPECT_LT(r.end_error, 10) << "mp100 tol " << tol;
-    EXPECT_LT(r.dense_error, 10) << "mp100 tol " << tol;
-    if (std::string(tol) == "1e-97") {
-      EXPECT_LT(r.steps, 1500u);
-      RecordProperty("steps", std::to_string(r.steps));
-    }
-  }
+  const std::size_t steps = expect_tolerances_met<mp100>({"1e-30", "1e-60", "1e-80", "1e-97"});
+  EXPECT_LT(steps, 1500u);
+  RecordProperty("steps", std::to_string(steps));
 }
 
 }  // namespace
