@@ -1,7 +1,6 @@
 // The extrapolation stepper of mp50 and mp100 (rbhd/core/extrapolation.hpp; proofs/simulate_method.md
 // (k)) on the harmonic oscillator, whose solution is known: the end and the dense output meet the
-// tolerance, the step ends are exact, and at mp100's default tolerance the steps are long (Boost's
-// Bulirsch–Stoer, limited to order 16, took steps of about 10⁻⁵ there).
+// tolerance, the step ends are exact, and at mp100's default tolerance the steps are long.
 #include "rbhd/core/extrapolation.hpp"
 #include "rbhd/core/scalar.hpp"
 
@@ -75,7 +74,8 @@ template <class S> std::size_t expect_tolerances_met(const std::vector<const cha
 TEST(Extrapolation, OscillatorMeetsTheToleranceInMp50) { expect_tolerances_met<mp50>({"1e-20", "1e-30", "1e-40", "1e-47"}); }
 
 // The same in mp100, and the reason for the stepper: at the default 1e-97 a period takes fewer than
-// 1,500 steps (Boost.Odeint's Bulirsch–Stoer, at most order 16, took steps about 100 times shorter).
+// 1,500 steps (measured 847; at order 16, Boost.Odeint's limit, the error estimate of
+// proofs/simulate_method.md (k) asks for steps several hundred times shorter).
 TEST(Extrapolation, OscillatorMeetsTheToleranceInMp100WithLongSteps) {
   const std::size_t steps = expect_tolerances_met<mp100>({"1e-30", "1e-60", "1e-80", "1e-97"});
   EXPECT_LT(steps, 1500u);
