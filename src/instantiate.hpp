@@ -8,8 +8,10 @@
 #define RBHD_INSTANTIATE(S)                                                                         \
   namespace rbhd {                                                                                  \
   template AffineSolution<S> solve_affine<S>(const Mat<S>&, const Vec<S>&);                         \
+  template std::string spd_failure<S>(const Mat<S>&);                                               \
   template bool is_symmetric_positive_definite<S>(const Mat<S>&);                                   \
   template Mat<S> inverse<S>(const Mat<S>&);                                                        \
+  template Mat<S> spd_inverse<S>(const Mat<S>&);                                                    \
   template class LinearSystem<S>;                                                                   \
   template class PolyhedralModel<S>;                                                                \
   template Mat<S> detail::checked_mass_inverse<S>(const Mat<S>&, const Vec<S>&);                    \
@@ -17,7 +19,7 @@
   template void add_admissibility_rows<S>(LinearSystem<S>&, const Snapshot<S>&,                     \
                                           const std::vector<std::size_t>&, const Affine<S>&, const S&); \
   template void add_separation_rows<S>(LinearSystem<S>&, const Snapshot<S>&, Mode, Mode,            \
-                                       const Slip&, const Affine<S>&, const Vec<S>&, const S&, bool); \
+                                       const Slip&, const Affine<S>&, const Vec<S>&, const Vec<S>&, bool); \
   template Vec<S> admissibility<S>(const Snapshot<S>&, const std::vector<std::size_t>&, const Vec<S>&); \
   template std::pair<Vec<S>, bool> admissible_witness<S>(const Snapshot<S>&, const ContactSystem<S>&); \
   template DomainReport<S> domain<S>(const Snapshot<S>&, Mode);                                     \
@@ -37,7 +39,7 @@
                                                                    const Mat<S>&, const Vec<S>&);   \
   template FlowJet<S> flow_jet<S>(const Snapshot<S>&, const ContactSystem<S>&, int);                \
   template Mat<S> detail::force_directions<S>(const Snapshot<S>&, const ContactSystem<S>&, const Mat<S>&); \
-  template void detail::solve_forces<S>(ContactSystem<S>&, const Mat<S>&, const Vec<S>&, const Vec<S>&); \
+  template void detail::solve_forces<S>(ContactSystem<S>&, const Mat<S>&, const Vec<S>&, const Vec<S>&, const Mat<S>&); \
   template ModeSet<S> modes<S>(const PolyhedralModel<S>&);                                          \
   template ModeSet<S> modes_by_enumeration<S>(const PolyhedralModel<S>&);                           \
   template AchievableSet<S> achievable<S>(const PolyhedralModel<S>&, const Input<S>&, bool);        \

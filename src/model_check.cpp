@@ -35,29 +35,6 @@ template <class S> std::vector<Vec<S>> samples(const ModelSpec& spec, std::vecto
   return samples;
 }
 
-/// Why M is not symmetric positive definite, or "" if it is: the first asymmetric entry pair, or the
-/// first pivot of its Gaussian elimination (the ratio of consecutive leading minors) that is not
-/// positive — the test of is_symmetric_positive_definite (impl/linear.ipp), worded.
-template <class S> std::string spd_failure(const Mat<S>& M) {
-  const S scale = max_abs(M);
-  for (Eigen::Index i = 0; i < M.rows(); ++i)
-    for (Eigen::Index j = 0; j < i; ++j)
-      if (!Tolerance<S>::is_zero(S(M(i, j) - M(j, i)), scale))
-        return "not symmetric: M(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") = " + to_string<S>(M(i, j)) +
-               " but M(" + std::to_string(j + 1) + "," + std::to_string(i + 1) + ") = " + to_string<S>(M(j, i));
-  Mat<S> L = M;
-  for (Eigen::Index k = 0; k < L.rows(); ++k) {
-    if (!(L(k, k) > Tolerance<S>::absolute(scale)))
-      return "not positive definite: pivot " + std::to_string(k + 1) + " of its elimination (leading minor " +
-             std::to_string(k + 1) + " / leading minor " + std::to_string(k) + ") is " + to_string<S>(L(k, k));
-    for (Eigen::Index i = k + 1; i < L.rows(); ++i) {
-      const S factor = L(i, k) / L(k, k);
-      for (Eigen::Index j = k; j < L.cols(); ++j) L(i, j) -= factor * L(k, j);
-    }
-  }
-  return "";
-}
-
 template <class S> std::string point(const Vec<S>& q) {
   std::string s = "q = (";
   for (Eigen::Index i = 0; i < q.size(); ++i) s += (i ? ", " : "") + to_string<S>(q[i]);

@@ -25,7 +25,7 @@ target_link_libraries(rbhd_tests PRIVATE rbhd_testing)
 target_compile_options(rbhd_tests PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(rbhd_properties properties.cpp properties_friction.cpp properties_guard.cpp generators.cpp generators_spatial.cpp)
+add_executable(rbhd_properties properties.cpp properties_friction.cpp properties_guard.cpp properties_units.cpp generators.cpp generators_spatial.cpp)
 target_link_libraries(rbhd_properties PRIVATE rbhd_testing rapidcheck rapidcheck_gtest)
 target_compile_options(rbhd_properties PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_properties DISCOVERY_TIMEOUT 60
@@ -38,7 +38,7 @@ target_compile_options(rbhd_properties_search PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_properties_search DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=100 seed=20261213")
 
-add_executable(rbhd_io_tests test_io.cpp fuzz_io.cpp test_simulate_models.cpp test_trend.cpp test_guard_search.cpp
+add_executable(rbhd_io_tests test_io.cpp test_units.cpp fuzz_io.cpp test_simulate_models.cpp test_trend.cpp test_guard_search.cpp
   test_points.cpp test_drawing.cpp test_figure.cpp)
 target_link_libraries(rbhd_io_tests PRIVATE rbhd_testing rbhd_io rapidcheck rapidcheck_gtest)
 target_compile_definitions(rbhd_io_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")

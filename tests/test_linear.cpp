@@ -27,6 +27,7 @@ TYPED_TEST(Linear, SymmetricPositiveDefinite) {
   M << S(2), S(1), S(1), S(2);
   EXPECT_TRUE(is_symmetric_positive_definite<S>(M));
   EXPECT_TRUE(same<S>(Vec<S>((inverse<S>(M) * M).reshaped()), Vec<S>(Mat<S>::Identity(2, 2).reshaped())));
+  EXPECT_TRUE(same<S>(Vec<S>((spd_inverse<S>(M) * M).reshaped()), Vec<S>(Mat<S>::Identity(2, 2).reshaped())));
   M(1, 1) = S(1) / S(2);  // det < 0
   EXPECT_FALSE(is_symmetric_positive_definite<S>(M));
   M(1, 1) = S(2);

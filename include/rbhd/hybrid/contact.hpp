@@ -53,7 +53,8 @@ template <class S> struct ContactSystem {
   AffineSolution<S> force;        ///< the solution set of A_J W x = target − A_J base
   bool motion_unique = true;      ///< W · ker = 0 (always for frictionless or sticking modes)
   S force_scale = S(0);           ///< size of the terms forming the force (Tolerance scale)
-  S motion_scale = S(0);          ///< size of the terms forming the motion
+  Vec<S> motion_terms;            ///< per coordinate, the size of the terms forming the motion (a
+                                  ///< vector: coordinates have units of their own, docs/conventions.md §8)
 
   Vec<S> motion(const Vec<S>& x) const { return base + W * x; }
   /// The force and the motion as affine maps of nullspace coordinates z (x = x₀ + N z).
@@ -83,10 +84,13 @@ template <class S, int R, int C> Eigen::Matrix<S, R, C> abs_values(const Eigen::
 /// μ_i s_i A_iᵀ in the column of α(i) for each sliding row i.
 template <class S> Mat<S> force_directions(const Snapshot<S>& x, const ContactSystem<S>& s, const Mat<S>& A);
 /// Solves A_J (base + W x) = target for the force set of `s` (whose W, base and target are set) and
-/// sets its tolerance scales from the sizes of the terms that formed base and target: |base| and
-/// |target| for contact_system; the Taylor coefficients of a flow's jet (rbhd/hybrid/trend.hpp)
-/// are solved with the same matrix and this same rule.
-template <class S> void solve_forces(ContactSystem<S>& s, const Mat<S>& AJ, const Vec<S>& base_terms, const Vec<S>& target_terms);
+/// sets its tolerance scales from the sizes of the terms that formed base and target: |qd⁻| or
+/// |M⁻¹| |f|, and |target|, for contact_system; the Taylor coefficients of a flow's jet
+/// (rbhd/hybrid/trend.hpp) are solved with the same matrix and this same rule. The motion's terms
+/// per unit force are |M⁻¹| |B| (`abs_Minv` = |M⁻¹|), not |W|: a W entry that cancels to rounding
+/// noise must not set its own tolerance (docs/conventions.md §8).
+template <class S>
+void solve_forces(ContactSystem<S>& s, const Mat<S>& AJ, const Vec<S>& base_terms, const Vec<S>& target_terms, const Mat<S>& abs_Minv);
 }  // namespace detail
 
 /// Calls face(a, c_a, r, c_r) for each face c_a x_a + c_r x_r ≥ 0 of U_J(x) ≥ 0 (docs/conventions.md §2), with
@@ -129,13 +133,19 @@ template <class S>
 void add_admissibility_rows(LinearSystem<S>& lp, const Snapshot<S>& x, const std::vector<std::size_t>& rows,
                             const Affine<S>& F, const S& force_scale);
 
+/// The tolerance scale of A_k m + d_k for a motion m whose coordinates have terms of size
+/// `motion_terms`: Σ_j |A_kj| motion_terms_j + |d_k|, each coordinate in its own units (docs/conventions.md §8).
+template <class S> S separation_scale(const Snapshot<S>& x, Eigen::Index k, const Vec<S>& motion_terms, const S& d_k) {
+  return dot_scale<S>(x.A.row(k).transpose(), motion_terms) + abs_value(d_k);
+}
+
 /// Adds the strict separation rows of a candidate (J, s) with scope `scope` (docs/conventions.md §5):
 /// A_k m + d_k > 0 for normals k ∈ scope∖J, and s_i (A_i m + d_i) > 0 for sliding tangentials
 /// i ∈ scope∖J whose normal is in J, where m = Mo(y) is the motion and d = Ȧ qd (FA) or 0 (IV).
 /// With strict = false the rows are ≥ 0 (the closure, to see whether a rejection hinged on a zero).
 template <class S>
 void add_separation_rows(LinearSystem<S>& lp, const Snapshot<S>& x, Mode scope, Mode J, const Slip& slip,
-                         const Affine<S>& Mo, const Vec<S>& d, const S& motion_scale, bool strict = true);
+                         const Affine<S>& Mo, const Vec<S>& d, const Vec<S>& motion_terms, bool strict = true);
 
 /// U(x) for the rows of J: x_k for normals, μ_i x_{α(i)} − |x_i| for tangentials (docs/conventions.md §2).
 template <class S> Vec<S> admissibility(const Snapshot<S>& x, const std::vector<std::size_t>& rows, const Vec<S>& force);

@@ -90,7 +90,7 @@ NamedSystem<S> candidate_system(const Snapshot<S>& x, const ContactSystem<S>& sy
     ns.name("A_" + K[k].name + (c == Case::impulsive ? " qd⁺ = 0" : " q̈ = 0"));
   }
   add_admissibility_rows(ns.lp, x, sys.rows, F, S(0));  // variables, not computed values: entries are the scale
-  add_separation_rows(ns.lp, x, scope, sys.J, sys.slip, Mo, Vec<S>(Vec<S>::Zero(x.A.rows())), S(0));
+  add_separation_rows(ns.lp, x, scope, sys.J, sys.slip, Mo, Vec<S>(Vec<S>::Zero(x.A.rows())), Vec<S>(Vec<S>::Zero(x.n())));
   if (why) name_candidate_rows(ns, x, sys, c, scope);
   return ns;
 }
@@ -105,7 +105,8 @@ template <class S> std::optional<Witness<S>> combination_witness(const LinearSys
   auto w = lp.solve();
   if (!w) return std::nullopt;
   std::optional<S> margin = lp.smallest_inequality(w->x);
-  bool positive = !margin || Tolerance<S>::sign(*margin, S(1)) > 0;
+  const std::optional<S> relative = lp.relative_margin(w->x);
+  bool positive = !relative || *relative > Tolerance<S>::relative();
   if (!positive) {  // on a boundary: a witness with every inequality > 0, if there is one
     if (auto inside = lp.strictly().solve()) {
       w = std::move(inside);

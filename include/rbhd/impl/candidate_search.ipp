@@ -66,14 +66,18 @@ LinearSystem<S> partial_system(const Snapshot<S>& x, Mode scope, const std::vect
   G.leftCols(ny) = x.A * pm.E;
   G.rightCols(nv) = x.A * MD;
   Vec<S> h = x.A * pm.base + pm.d;
-  if constexpr (!ScalarTraits<S>::is_exact) {  // cancellations to rounding noise are zeros (docs/conventions.md §7)
-    const S n(static_cast<double>(x.n()));
-    const S gs = n * max_abs<S>(x.A) * max_abs<S>(MD), hs = n * max_abs<S>(x.A) * max_abs<S>(Mat<S>(pm.base)) + max_abs<S>(Mat<S>(pm.d));
-    const S ys = ny > 0 ? S(n * max_abs<S>(x.A) * max_abs<S>(pm.E)) : S(0);
+  Vec<S> h_terms = Vec<S>::Zero(h.size());  // the size of the terms of h_r: Σ_j |A_rj base_j| + |d_r|
+  if constexpr (!ScalarTraits<S>::is_exact) {
+    // Cancellations to rounding noise are zeros (docs/conventions.md §7), each entry against the size
+    // of its own terms, so that the test does not depend on the units (§8).
+    const Mat<S> absA = abs_values(x.A);
+    const Mat<S> G_terms = absA * abs_values(pm.E);
+    const Mat<S> GF_terms = absA * abs_values(MD);
+    h_terms = absA * abs_values(pm.base) + abs_values(pm.d);
     for (Eigen::Index i = 0; i < G.rows(); ++i) {
       for (Eigen::Index j = 0; j < G.cols(); ++j)
-        if (Tolerance<S>::is_zero(G(i, j), j < ny ? ys : gs)) G(i, j) = S(0);
-      if (Tolerance<S>::is_zero(h[i], hs)) h[i] = S(0);
+        if (Tolerance<S>::is_zero(G(i, j), j < ny ? G_terms(i, j) : GF_terms(i, j - ny))) G(i, j) = S(0);
+      if (Tolerance<S>::is_zero(h[i], h_terms[i])) h[i] = S(0);
     }
   }
   LinearSystem<S> lp(ny + nv);
@@ -89,7 +93,7 @@ LinearSystem<S> partial_system(const Snapshot<S>& x, Mode scope, const std::vect
     e[ny + column[K.alpha(r)]] = mu;
     for (int sign : {-1, 1}) {
       e[ny + v] = S(sign);
-      lp.at_least(e, S(0), S(mu + S(1)));
+      lp.at_least(e, S(0));  // homogeneous: the LP scales it with the forces (LinearSystem::solve)
     }
   }
   for (auto r : scope.indices()) {
@@ -97,14 +101,15 @@ LinearSystem<S> partial_system(const Snapshot<S>& x, Mode scope, const std::vect
     const Vec<S> a = G.row(rr).transpose();
     const bool normal = K.is_normal(r);
     if (!normal && choice[K.alpha(r)] != Choice::in) continue;  // its normal is open or out: no condition
+    const S hs = h_terms[rr];
     switch (choice[r]) {
-      case Choice::in: lp.equal(a, h[rr]); break;
-      case Choice::open: if (normal) lp.at_least(a, h[rr]); break;
+      case Choice::in: lp.equal(a, h[rr], hs); break;
+      case Choice::open: if (normal) lp.at_least(a, h[rr], hs); break;
       case Choice::out:
-        if (normal) strict ? lp.greater(a, h[rr]) : lp.at_least(a, h[rr]);
+        if (normal) strict ? lp.greater(a, h[rr], hs) : lp.at_least(a, h[rr], hs);
         break;
-      case Choice::slide_up: strict ? lp.greater(a, h[rr]) : lp.at_least(a, h[rr]); break;
-      case Choice::slide_down: strict ? lp.greater(Vec<S>(-a), S(-h[rr])) : lp.at_least(Vec<S>(-a), S(-h[rr])); break;
+      case Choice::slide_up: strict ? lp.greater(a, h[rr], hs) : lp.at_least(a, h[rr], hs); break;
+      case Choice::slide_down: strict ? lp.greater(Vec<S>(-a), S(-h[rr]), hs) : lp.at_least(Vec<S>(-a), S(-h[rr]), hs); break;
     }
   }
   return lp;
@@ -134,16 +139,17 @@ template <class S> bool implied_infeasible(const Snapshot<S>& x, Mode scope, con
     }
   }
   if (strict.empty()) return false;
-  S scale(0);
+  // Zero tests per column: the entries of a column (one coordinate's A, or d) share their units.
+  Vec<S> scale = Vec<S>::Zero(n + 1);
   for (const auto* set : {&equal, &strict, &weak})
-    for (const auto& v : *set) scale = std::max<S>(scale, max_abs<S>(Mat<S>(v)));
+    for (const auto& v : *set) scale = scale.cwiseMax(abs_values(v));
   // Reduce every row modulo the span of the rows in J (Gauss–Jordan on the equalities).
   std::vector<std::pair<Eigen::Index, Vec<S>>> basis;  // (pivot column, row with 1 there)
   const auto reduce = [&](Vec<S> v) {
     for (const auto& [j, b] : basis)
       if (v[j] != S(0)) v -= S(v[j]) * b;
     for (Eigen::Index j = 0; j <= n; ++j)
-      if (Tolerance<S>::is_zero(v[j], scale)) v[j] = S(0);
+      if (Tolerance<S>::is_zero(v[j], scale[j])) v[j] = S(0);
     return v;
   };
   for (const auto& e : equal) {
@@ -166,7 +172,7 @@ template <class S> bool implied_infeasible(const Snapshot<S>& x, Mode scope, con
     const S c = -a[j] / b[j];
     if (!(c > S(0))) return false;
     for (Eigen::Index i = 0; i <= n; ++i)
-      if (!Tolerance<S>::is_zero(S(a[i] + c * b[i]), scale)) return false;
+      if (!Tolerance<S>::is_zero(S(a[i] + c * b[i]), scale[i])) return false;
     return true;
   };
   for (std::size_t r = 0; r < rs.size(); ++r) {

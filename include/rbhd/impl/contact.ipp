@@ -16,25 +16,26 @@ template <class S> Mat<S> force_directions(const Snapshot<S>& x, const ContactSy
   return B;
 }
 
-template <class S> void solve_forces(ContactSystem<S>& s, const Mat<S>& AJ, const Vec<S>& base_terms, const Vec<S>& target_terms) {
+template <class S>
+void solve_forces(ContactSystem<S>& s, const Mat<S>& AJ, const Vec<S>& base_terms, const Vec<S>& target_terms, const Mat<S>& abs_Minv) {
   const Mat<S> AW = AJ * s.W;
   s.force = solve_affine<S>(AW, s.target - AJ * s.base);
   // Tolerance scales: the right-hand side's terms Σ_j |A_rj| base_terms_j + target_terms_r, divided
-  // by the size of A_J W, bound the force's terms; the motion's terms are base_terms + |W| · force.
+  // by the size of A_J W, bound the force's terms; the motion's terms are base_terms + |M⁻¹||B| · force.
   S rhs_terms(0);
   for (Eigen::Index r = 0; r < AJ.rows(); ++r)
     rhs_terms = std::max<S>(rhs_terms, S(dot_scale<S>(AJ.row(r).transpose(), base_terms) + target_terms[r]));
   const S w = max_abs<S>(AW);
   s.force_scale = std::max<S>(s.force.consistent ? max_abs<S>(Mat<S>(s.force.particular)) : S(0),
                               w == S(0) ? rhs_terms : S(rhs_terms / w));
-  s.motion_scale = max_abs<S>(Mat<S>(base_terms)) + max_abs<S>(s.W) * s.force_scale;
+  const Mat<S> W_terms = abs_Minv * abs_values(s.B);
+  s.motion_terms = base_terms + W_terms * Vec<S>::Constant(s.B.cols(), s.force_scale);
   s.motion_unique = true;
-  if (s.force.consistent && s.force.nullspace.cols() > 0) {
-    const Mat<S> WN = s.W * s.force.nullspace;
-    const S scale = max_abs<S>(s.W);
+  if (s.force.consistent && s.force.nullspace.cols() > 0) {  // each entry of W N against its own terms
+    const Mat<S> WN = s.W * s.force.nullspace, terms = W_terms * abs_values(s.force.nullspace);
     for (Eigen::Index i = 0; i < WN.rows(); ++i)
       for (Eigen::Index j = 0; j < WN.cols(); ++j)
-        if (!Tolerance<S>::is_zero(WN(i, j), scale)) s.motion_unique = false;
+        if (!Tolerance<S>::is_zero(WN(i, j), terms(i, j))) s.motion_unique = false;
   }
 }
 }  // namespace detail
@@ -55,14 +56,18 @@ template <class S> ContactSystem<S> contact_system(const Snapshot<S>& x, Mode J,
   s.AJ = detail::rows_of<S>(x.A, s.rows);
   s.B = detail::force_directions(x, s, x.A);
   s.W = x.Minv * s.B;
+  const Mat<S> abs_Minv = detail::abs_values(x.Minv);
+  Vec<S> base_terms;
   if (c == Case::non_impulsive) {
     s.base = x.Minv * x.f;
+    base_terms = abs_Minv * detail::abs_values(x.f);
     s.target = -detail::rows_of<S>(x.Adot_qd, s.rows);
   } else {
     s.base = x.qd;
+    base_terms = detail::abs_values(x.qd);
     s.target = Vec<S>::Zero(m);
   }
-  detail::solve_forces(s, s.AJ, detail::abs_values(s.base), detail::abs_values(s.target));
+  detail::solve_forces(s, s.AJ, base_terms, detail::abs_values(s.target), abs_Minv);
   return s;
 }
 
@@ -77,12 +82,10 @@ void add_admissibility_rows(LinearSystem<S>& lp, const Snapshot<S>& x, const std
 
 template <class S>
 void add_separation_rows(LinearSystem<S>& lp, const Snapshot<S>& x, Mode scope, Mode J, const Slip& slip,
-                         const Affine<S>& Mo, const Vec<S>& d, const S& motion_scale, bool strict) {
+                         const Affine<S>& Mo, const Vec<S>& d, const Vec<S>& motion_terms, bool strict) {
   for_each_separating_row(x, scope, J, slip, [&](Eigen::Index k, const S& sign) {
-    S row_size(0);
-    for (Eigen::Index j = 0; j < x.A.cols(); ++j) row_size += abs_value(S(x.A(k, j)));
     const Vec<S> a = sign * (x.A.row(k) * Mo.L).transpose();
-    const S c = sign * (x.A.row(k).dot(Mo.c) + d[k]), scale = row_size * motion_scale + abs_value(S(d[k]));
+    const S c = sign * (x.A.row(k).dot(Mo.c) + d[k]), scale = separation_scale(x, k, motion_terms, d[k]);
     if (strict) lp.greater(a, c, scale);
     else lp.at_least(a, c, scale);
   });

@@ -78,9 +78,7 @@ CandidateExplanation<S> explain_candidate(const Snapshot<S>& x, GuardResult<S>& 
   });
   const Vec<S> d = separation_offset(x, g.kind);
   for_each_separating_row(x, g.scope, J, sys.slip, [&](Eigen::Index k, const S& sigma) {
-    S row_size(0);
-    for (Eigen::Index j = 0; j < x.A.cols(); ++j) row_size += abs_value(S(x.A(k, j)));
-    const S value = sigma * (x.A.row(k).dot(motion) + d[k]), scale = row_size * sys.motion_scale + abs_value(S(d[k]));
+    const S value = sigma * (x.A.row(k).dot(motion) + d[k]), scale = separation_scale(x, k, sys.motion_terms, d[k]);
     const std::string& n = K[static_cast<std::size_t>(k)].name;
     const std::string what = std::string(sigma < S(0) ? "−" : "") + (iv ? "A_" + n + " qd⁺" : "(A_" + n + " q̈ + Ȧ_" + n + " qd)") + " > 0";
     Condition<S> c = condition(what, value, scale, true, "(5)");

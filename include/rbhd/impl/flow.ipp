@@ -36,8 +36,8 @@ template <class S> FlowResult<S> flow(const Snapshot<S>& x, Mode J, const Slip& 
   for (std::size_t k = 0; k < sys.rows.size(); ++k) {
     const auto row = static_cast<Eigen::Index>(sys.rows[k]);
     const S v = x.A.row(row).dot(r.qdd) + x.Adot_qd[row];
-    RBHD_ASSERT(Tolerance<S>::is_zero(v, S(dot_scale<S>(x.A.row(row).transpose(), r.qdd) + abs_value(S(x.Adot_qd[row])) +
-                                            max_abs<S>(x.A) * max_abs<S>(Mat<S>(x.Minv * x.f)))));
+    RBHD_ASSERT(Tolerance<S>::is_zero(v, S(dot_scale<S>(x.A.row(row).transpose(), r.qdd) +
+                                            separation_scale(x, row, sys.motion_terms, x.Adot_qd[row]))));
   }
   return r;
 }

@@ -31,10 +31,11 @@ struct Outlet {
 template <class S> Outlet outlet_at(const Snapshot<S>& x, Mode I, int max_trend_order);
 
 /// Whether order 0 leaves a test open: for models that vary along the flow, a candidate admitted
-/// only with a zero margin, or rejected only because a strict quantity is zero now.
-template <class S> bool zero_at_order_0(const Snapshot<S>& x, const std::optional<S>& margin, const ContactSystem<S>& sys) {
-  return !x.constant_along_flow && margin &&
-         !(*margin > Tolerance<S>::absolute(S(S(1) + sys.force_scale + sys.motion_scale)));
+/// only with a zero margin, or rejected only because a strict quantity is zero now. `relative` is
+/// the LP's relative margin (LinearSystem::relative_margin): each inequality against the size of its
+/// own terms, so the test does not depend on the units (docs/conventions.md §8).
+template <class S> bool zero_at_order_0(const Snapshot<S>& x, const std::optional<S>& relative) {
+  return !x.constant_along_flow && relative && !(*relative > Tolerance<S>::relative());
 }
 }  // namespace detail
 
@@ -62,7 +63,7 @@ std::optional<Candidate<S>> decide_candidate(const Snapshot<S>& x, GuardResult<S
   LinearSystem<S> lp(sys.force.nullspace.cols());
   const Affine<S> F = sys.force_map(), Mo = sys.motion_map();
   add_admissibility_rows(lp, x, sys.rows, F, sys.force_scale);
-  add_separation_rows(lp, x, g.scope, J, slip, Mo, d, sys.motion_scale);
+  add_separation_rows(lp, x, g.scope, J, slip, Mo, d, sys.motion_terms);
   const auto w = lp.solve();
   const Vec<S> y = w ? w->x : Vec<S>(Vec<S>::Zero(F.L.cols()));
   // Order 0 decides unless a deciding quantity is zero now (impacts have no trends: eq. 5's
@@ -70,11 +71,11 @@ std::optional<Candidate<S>> decide_candidate(const Snapshot<S>& x, GuardResult<S
   bool admit = w.has_value(), tie = false;
   if (g.kind == Case::non_impulsive && !x.constant_along_flow) {
     if (w) {
-      tie = zero_at_order_0(x, lp.smallest_inequality(y), sys);
+      tie = zero_at_order_0(x, lp.relative_margin(y));
     } else {
       LinearSystem<S> relaxed(sys.force.nullspace.cols());
       add_admissibility_rows(relaxed, x, sys.rows, F, sys.force_scale);
-      add_separation_rows(relaxed, x, g.scope, J, slip, Mo, d, sys.motion_scale, false);
+      add_separation_rows(relaxed, x, g.scope, J, slip, Mo, d, sys.motion_terms, false);
       tie = relaxed.solve().has_value();
     }
   }
@@ -98,7 +99,7 @@ std::optional<Candidate<S>> decide_candidate(const Snapshot<S>& x, GuardResult<S
   c.force_unique = sys.force.unique();
   c.margin = lp.smallest_inequality(y);
   // Invariant: a candidate admitted at order 0 meets its inequalities (exactly in rational).
-  RBHD_ASSERT(!w || !c.margin || !(*c.margin < -Tolerance<S>::absolute(S(S(1) + sys.force_scale + sys.motion_scale))));
+  RBHD_ASSERT(!w || !c.margin || !(*lp.relative_margin(y) < -Tolerance<S>::relative()));
   return c;
 }
 
@@ -157,12 +158,12 @@ template <class S> Outlet outlet_at(const Snapshot<S>& x, Mode I, int max_trend_
     for (auto k : resting.indices()) {
       const auto kk = static_cast<Eigen::Index>(k);
       lp.at_least((x.A.row(kk) * Mo.L).transpose(), x.A.row(kk).dot(Mo.c) + x.Adot_qd[kk],
-                  S(dot_scale<S>(x.A.row(kk).transpose(), Vec<S>::Constant(x.n(), sys.motion_scale)) +
+                  S(dot_scale<S>(x.A.row(kk).transpose(), sys.motion_terms) +
                     abs_value(S(x.Adot_qd[kk]))));
     }
     const auto w = lp.solve();
     if (!w) return;  // some force or resting normal is negative at order 0
-    if (!detail::zero_at_order_0(x, lp.smallest_inequality(w->x), sys)) {
+    if (!detail::zero_at_order_0(x, lp.relative_margin(w->x))) {
       continues = true;
       return;
     }

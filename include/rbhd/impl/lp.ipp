@@ -119,7 +119,56 @@ template <class S> class Tableau {
 
 }  // namespace detail
 
+template <class S> S LinearSystem<S>::row_scale(const Entry& r, const Vec<S>& x) {
+  return std::max<S>(r.scale, std::max<S>(abs_value(r.c), dot_scale<S>(r.a, x)));
+}
+
+template <class S> std::optional<S> LinearSystem<S>::relative_margin(const Vec<S>& x) const {
+  std::optional<S> m;
+  for (const auto& r : rows_)
+    if (r.kind != Row::eq) {
+      const S v = r.a.dot(x) + r.c, s = row_scale(r, x);
+      const S rel = s > S(0) ? S(v / s) : v;  // s = 0: the row is 0·x + 0
+      if (!m || rel < *m) m = rel;
+    }
+  return m;
+}
+
 template <class S> std::optional<Feasible<S>> LinearSystem<S>::solve() const {
+  if constexpr (ScalarTraits<S>::is_exact) {
+    return solve_tableau();
+  } else {
+    // Equilibration (docs/conventions.md §8): each row divided by the size of the terms that formed it
+    // (the larger of its `scale` and |c|), then each variable by its column's largest entry among
+    // those rows, so that every entry is at most 1 and the one tolerance of solve_tableau is relative
+    // to every row at once. A homogeneous row (a·x ≥ 0, no scale) has no size of its own; it is
+    // divided by its largest entry after the columns are scaled. A change of units multiplies rows
+    // and variables by positive factors, which this removes: the decisions do not depend on the units.
+    LinearSystem<S> eq(n_);
+    Vec<S> column = Vec<S>::Zero(n_), reached = Vec<S>::Zero(n_);
+    std::vector<bool> homogeneous;
+    for (const auto& r : rows_) {
+      const S s = std::max<S>(r.scale, abs_value(r.c));
+      homogeneous.push_back(s == S(0));
+      eq.rows_.push_back(s == S(0) ? r : Entry{r.kind, r.a / s, S(r.c / s), S(r.scale / s)});
+      Vec<S>& of = s != S(0) ? column : reached;  // columns that only homogeneous rows reach: by those
+      for (Eigen::Index j = 0; j < n_; ++j) of[j] = std::max<S>(of[j], abs_value(S(eq.rows_.back().a[j])));
+    }
+    for (Eigen::Index j = 0; j < n_; ++j)
+      if (column[j] == S(0)) column[j] = reached[j] == S(0) ? S(1) : reached[j];
+    for (std::size_t i = 0; i < eq.rows_.size(); ++i) {
+      Entry& r = eq.rows_[i];
+      r.a = r.a.cwiseQuotient(column);
+      if (homogeneous[i])
+        if (const S s = max_abs<S>(Mat<S>(r.a)); s != S(0)) r.a /= s;
+    }
+    auto f = eq.solve_tableau();
+    if (f) f->x = f->x.cwiseQuotient(column);  // a = a'·D, so x = x'/D
+    return f;
+  }
+}
+
+template <class S> std::optional<Feasible<S>> LinearSystem<S>::solve_tableau() const {
   // Columns: x⁺ (n) | x⁻ (n) | one surplus per ge/gt row | t, w (if strict rows) | artificials.
   Eigen::Index n_ineq = 0, n_strict = 0;
   for (const auto& r : rows_) {

@@ -6,14 +6,14 @@
 namespace rbhd::detail {
 
 template <class S> Mat<S> checked_mass_inverse(const Mat<S>& M, const Vec<S>& q) {
-  if (!is_symmetric_positive_definite<S>(M)) {
+  if (const std::string why = spd_failure<S>(M); !why.empty()) {
     std::ostringstream s;
-    s << "mass matrix is not symmetric positive definite at q = (";
+    s << "mass matrix is not symmetric positive definite (" << why << ") at q = (";
     for (Eigen::Index i = 0; i < q.size(); ++i) s << (i ? ", " : "") << to_string<S>(q[i]);
     s << ")";
     throw Error("model_invalid", s.str());
   }
-  return inverse<S>(M);
+  return spd_inverse<S>(M);
 }
 
 }  // namespace rbhd::detail

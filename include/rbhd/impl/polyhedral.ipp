@@ -25,7 +25,7 @@ PolyhedralModel<S>::PolyhedralModel(ConstraintSet K, Mat<S> mass, Mat<S> rows, V
   RBHD_THROW_UNLESS(Y0_.size() == n, "dimension_mismatch", "force has " << Y0_.size() << " entries, expected " << n);
   RBHD_THROW_UNLESS(is_symmetric_positive_definite<S>(M_), "model_invalid",
                     "mass matrix is not symmetric positive definite");
-  Minv_ = inverse<S>(M_);
+  Minv_ = spd_inverse<S>(M_);
   for (std::size_t i = 0; i < K_.size(); ++i) {
     const auto ii = static_cast<Eigen::Index>(i);
     RBHD_THROW_UNLESS(!(mu_[ii] < S(0)), "model_invalid",

@@ -25,8 +25,8 @@ template <class S> ResetResult<S> reset(const Snapshot<S>& x, Mode I, Mode J, co
   r.force_unique = sys.force.unique();
   for (auto k : J.indices()) {  // invariant: A_J qd⁺ = 0
     const auto row = static_cast<Eigen::Index>(k);
-    RBHD_ASSERT(Tolerance<S>::is_zero(x.A.row(row).dot(r.qd),
-                                      S(max_abs<S>(x.A) * (max_abs<S>(Mat<S>(x.qd)) + max_abs<S>(Mat<S>(r.qd))))));
+    RBHD_ASSERT(Tolerance<S>::is_zero(x.A.row(row).dot(r.qd), S(dot_scale<S>(x.A.row(row).transpose(), r.qd) +
+                                                                   separation_scale(x, row, sys.motion_terms, S(0)))));
   }
   return r;
 }

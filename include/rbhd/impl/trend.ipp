@@ -11,7 +11,7 @@ template <class S> FlowJet<S> flow_jet(const Snapshot<S>& x, const ContactSystem
   const auto k = static_cast<Eigen::Index>(x.constraints().size());
   std::vector<Vec<S>> q{x.q, x.qd}, v{x.qd};  // the curve's coefficients: q to order p + 1, qd to order p
   std::vector<Vec<S>> a;                      // q̈ to order p − 1 (λ_J's coefficients are jet.force)
-  std::vector<S> motion_scale;
+  std::vector<Vec<S>> motion_terms;
   FlowJet<S> jet;
   ModelJet<S> along;
   const Mat<S> absMinv = detail::abs_values(x.Minv);
@@ -36,13 +36,13 @@ template <class S> FlowJet<S> flow_jet(const Snapshot<S>& x, const ContactSystem
       }
       s.base = x.Minv * rhs;
       s.target = target;
-      detail::solve_forces(s, sys.AJ, Vec<S>(absMinv * rhs_terms), target_terms);
+      detail::solve_forces(s, sys.AJ, Vec<S>(absMinv * rhs_terms), target_terms, absMinv);
       RBHD_DEMAND(s.force.unique());  // the matrix of order 0, which had a unique solution
     }
     a.push_back(s.motion(s.force.particular));
     jet.force.push_back(s.force.particular);
     jet.force_scale.push_back(s.force_scale);
-    motion_scale.push_back(s.motion_scale);
+    motion_terms.push_back(s.motion_terms);
     v.push_back(a.back() / S(p + 1));
     q.push_back(v.back() / S(p + 2));
   }
@@ -54,7 +54,7 @@ template <class S> FlowJet<S> flow_jet(const Snapshot<S>& x, const ContactSystem
       scale += detail::abs_values(along.A[j]) * detail::abs_values(v[p - j]);
     }
     if (p > 0) {  // v_p was computed with the scale of a_{p−1}, divided by p
-      scale += detail::abs_values(along.A[0]) * Vec<S>::Constant(x.n(), S(motion_scale[p - 1] / S(p)));
+      scale += detail::abs_values(along.A[0]) * Vec<S>(motion_terms[p - 1] / S(p));
     } else {  // order 0 is A qd itself: the snapshot's scale, with its floor (docs/conventions.md §6)
       for (Eigen::Index i = 0; i < k; ++i) scale[i] = x.velocity_scale(static_cast<std::size_t>(i));
     }

@@ -29,7 +29,9 @@ template <class S> class LinearSystem {
   void equal(const Vec<S>& a, const S& c, const S& scale = S(0)) { add(Row::eq, a, c, scale); }
   void at_least(const Vec<S>& a, const S& c, const S& scale = S(0)) { add(Row::ge, a, c, scale); }
   void greater(const Vec<S>& a, const S& c, const S& scale = S(0)) { add(Row::gt, a, c, scale); }
-  /// A witness with the largest common strict slack (capped at 1), or nothing if infeasible.
+  /// A witness with the largest common strict slack (capped at 1), or nothing if infeasible. In a
+  /// floating scalar the rows and variables are equilibrated first (docs/conventions.md §8), so the
+  /// slack is relative to each strict row's scale.
   std::optional<Feasible<S>> solve() const;
   /// The smallest value a·x + c over the inequality rows at x (nothing if there are none): the
   /// margin a decision had at its witness (docs/conventions.md §7).
@@ -42,6 +44,10 @@ template <class S> class LinearSystem {
       }
     return m;
   }
+  /// The smallest of (a·x + c)/scale over the inequality rows at x, each row's value relative to the
+  /// size of its terms (the largest of its `scale`, |c| and Σ|a_j x_j|): what the tolerance policy compares with
+  /// Tolerance<S>::relative() to tell a zero margin, in any units (docs/conventions.md §8).
+  std::optional<S> relative_margin(const Vec<S>& x) const;
   /// The same system with every ≥ row made strict: a witness of it has a positive margin.
   LinearSystem strictly() const {
     LinearSystem r = *this;
@@ -67,6 +73,8 @@ template <class S> class LinearSystem {
     S scale;
   };
   void add(Row kind, const Vec<S>& a, const S& c, const S& scale);
+  static S row_scale(const Entry& r, const Vec<S>& x);
+  std::optional<Feasible<S>> solve_tableau() const;  ///< the simplex method on the rows as they are
   Eigen::Index n_;
   std::vector<Entry> rows_;
 };
