@@ -1,6 +1,8 @@
 // Model validation, the oracle's `check` op: M symmetric positive definite at sample configurations
-// (q = 0 and the corners and centre of the configuration box), derived Jacobians against central
-// differences in mp100, and the polyhedral structure.
+// (q = 0 and the corners and centre of the configuration box), the gaps, rows and potential force
+// finite there, derived Jacobians against central differences in mp100, and the polyhedral
+// structure. Constants out of their range (a friction μ < 0, …) are refused when the model is read
+// (src/model_file.cpp), so every op refuses them, check included.
 #include "oracle/context.hpp"
 
 #include <algorithm>
@@ -9,12 +11,9 @@ namespace rbhd::oracle {
 
 namespace {
 
-struct Problem {
-  std::string code, message;
-};
-
-/// The configurations where the model is checked.
-template <class S> std::vector<Vec<S>> samples(const ModelSpec& spec, std::vector<Problem>& problems) {
+/// The configurations where the model is checked. (An empty interval of the box is refused when the
+/// model is read, src/model_file.cpp.)
+template <class S> std::vector<Vec<S>> samples(const ModelSpec& spec) {
   std::vector<Vec<S>> samples{Vec<S>::Zero(spec.n())};
   if (spec.configuration_box.empty()) return samples;
   Vec<S> lo = Vec<S>::Zero(spec.n()), hi = lo;
@@ -24,7 +23,6 @@ template <class S> std::vector<Vec<S>> samples(const ModelSpec& spec, std::vecto
     if (it == spec.configuration_box.end()) continue;
     lo[i] = parse_scalar<S>(it->second.first);
     hi[i] = parse_scalar<S>(it->second.second);
-    if (!(lo[i] < hi[i])) problems.push_back({"model_invalid", "configuration_box." + name + " is empty"});
   }
   samples.push_back((lo + hi) / S(2));
   for (std::uint64_t c = 0; c < (std::uint64_t{1} << std::min<Eigen::Index>(spec.n(), 10)); ++c) {
@@ -96,19 +94,42 @@ class Problems {
   std::vector<Entry> list_;
 };
 
+/// Adds a problem for each entry of `v` that is NaN or ±∞: `what(i)` names it.
+template <class S, class F> void finite(Problems& problems, const Vec<S>& v, F&& what, const std::string& where) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    const std::string name = what(static_cast<std::size_t>(i));
+    if (!name.empty() && is_not_finite(v[i])) problems.add("model_invalid", name + " is not a finite number", "= " + to_string<S>(v[i]), where);
+  }
+}
+
 }  // namespace
 
 template <class S, class W> void check_op(const ModelSpec& spec, W& w) {
-  std::vector<Problem> box;
-  const std::vector<Vec<S>> at = samples<S>(spec, box);
+  const std::vector<Vec<S>> at = samples<S>(spec);
   Problems problems;
-  for (const auto& p : box) problems.add(p.code, p.message, "", "");
   const ExpressionModel<S> e(spec);
   for (const auto& q : at) {
     const std::string why = spd_failure<S>(e.mass(q));
     if (!why.empty()) problems.add("model_invalid", "the mass matrix M(q) is " + why.substr(0, why.find(':')), why.substr(why.find(':') + 2), point(q));
   }
-  // Derived Jacobians ∂a_k/∂q against central differences in mp100 (h = 1e-30: error O(h²)).
+  // The gaps, the rows A(q) and the potential force N(q) = ∂V/∂q must be finite numbers at each sample
+  // (docs/model-format.md §13.1). A function rational cannot evaluate (not_exact) is the scalar's
+  // limit, not the model's (§3): it is checked in the floating scalars.
+  const auto constraint = [&](std::size_t k) { return "constraint '" + spec.K[k].name + "'"; };
+  for (const auto& q : at) {
+    try {
+      finite<S>(problems, e.gaps(q), [&](std::size_t k) { return spec.K.is_normal(k) ? "gap of " + constraint(k) : ""; }, point(q));
+      const Mat<S> A = e.rows(q);
+      for (std::size_t k = 0; k < spec.K.size(); ++k)
+        finite<S>(problems, Vec<S>(A.row(static_cast<Eigen::Index>(k)).transpose()),
+                  [&](std::size_t j) { return "row A(q) of " + constraint(k) + ", ∂/∂" + spec.coordinates[j]; }, point(q));
+      finite<S>(problems, e.potential_force(q), [&](std::size_t j) { return "potential force ∂V/∂" + spec.coordinates[j]; }, point(q));
+    } catch (const Error& err) {
+      if (err.code() != "not_exact") problems.add(err.code(), err.what(), "", point(q));
+    }
+  }
+  // Derived Jacobians ∂a_k/∂q against central differences in mp100 (h = 1e-30: error O(h²)); an
+  // entry that is not finite is reported above, not again here.
   const ExpressionModel<mp100> hi(spec);
   const mp100 h("1e-30"), tolerance("1e-40");
   for (const auto& q : at) {
@@ -126,7 +147,7 @@ template <class S, class W> void check_op(const ModelSpec& spec, W& w) {
       const Vec<mp100> fd = (hi.gaps(Vec<mp100>(x + step)) - hi.gaps(Vec<mp100>(x - step))) / (2 * h);
       for (std::size_t k = 0; k < spec.K.size(); ++k) {
         const auto kk = static_cast<Eigen::Index>(k);
-        if (spec.K.is_normal(k) && abs(A(kk, j) - fd[kk]) > tolerance * (1 + abs(fd[kk])))
+        if (spec.K.is_normal(k) && !is_not_finite(A(kk, j)) && abs(A(kk, j) - fd[kk]) > tolerance * (1 + abs(fd[kk])))
           problems.add("model_invalid",
                        "gap of '" + spec.K[k].name + "': ∂/∂" + spec.coordinates[static_cast<std::size_t>(j)] +
                            " by AD differs from central differences",

@@ -46,6 +46,7 @@ void Reader::constraints(const json& C) {
     spec_.row.emplace_back();
     for (std::size_t j = 0; j < n; ++j) spec_.row.back().push_back(configuration(r[j], field + ".row[" + std::to_string(j) + "]"));
     spec_.friction.push_back(constant(c.value("friction", json("0")), field + ".friction"));
+    range(spec_.friction.back(), field + ".friction", "friction '" + spec_.friction.back().text() + "' of constraint \"" + name + "\"", true);
   }
 }
 
@@ -65,19 +66,22 @@ void Reader::point_contact(const json& c, const std::string& field, const std::s
   if (!s.contains("normal")) fail("model_invalid", field + ".surface.normal", "is required");
   if (!s["normal"].is_array() || s["normal"].size() != d)
     fail("dimension_mismatch", field + ".surface.normal", "must have " + std::to_string(d) + " entries, as the point has");
-  for (std::size_t i = 0; i < d; ++i) p.normal.push_back(constant(s["normal"][i], field + ".surface.normal[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < d; ++i) {
+    const std::string entry = field + ".surface.normal[" + std::to_string(i) + "]";
+    p.normal.push_back(constant(s["normal"][i], entry));
+    range(p.normal.back(), entry, "normal entry '" + p.normal.back().text() + "' of contact \"" + name + "\"", false);
+  }
   p.offset = constant(s.value("offset", json("0")), field + ".surface.offset");
-  // The normal's value (in mp50, whatever the functions): it must be finite and not zero, and in 3-D
-  // it names the axis of the tangent basis once for every scalar (rbhd/model/surface.hpp).
-  std::vector<mp50> values(names_.size(), mp50(0));
-  for (std::size_t i = 0; i < spec_.parameter_values.size(); ++i)
-    values[names_.size() - 1 - spec_.parameter_values.size() + i] = parse_scalar<mp50>(spec_.parameter_values[i]);
+  range(p.offset, field + ".surface.offset", "offset '" + p.offset.text() + "' of contact \"" + name + "\"", false);
+  // The normal's value (in mp50, whatever the functions): it must not be zero, and in 3-D it names
+  // the axis of the tangent basis once for every scalar (rbhd/model/surface.hpp). Entries that are
+  // not finite are out of range (above): the model is refused at the end of read().
   std::vector<mp50> v;
-  for (const auto& e : p.normal) v.push_back(e.evaluate<mp50>(values));
-  if (std::any_of(v.begin(), v.end(), [](const mp50& x) { return is_not_finite(x); }))
-    fail("not_a_number", field + ".surface.normal", "is not finite");
-  if (std::all_of(v.begin(), v.end(), [](const mp50& x) { return x == 0; })) fail("model_invalid", field + ".surface.normal", "is zero");
-  p.axis = static_cast<std::size_t>(std::min_element(v.begin(), v.end()) - v.begin());
+  for (const auto& e : p.normal) v.push_back(e.evaluate<mp50>(constants<mp50>()));
+  const bool finite = std::none_of(v.begin(), v.end(), [](const mp50& x) { return is_not_finite(x); });
+  if (finite && std::all_of(v.begin(), v.end(), [](const mp50& x) { return x == 0; }))
+    fail("model_invalid", field + ".surface.normal", "is zero");
+  if (finite) p.axis = static_cast<std::size_t>(std::min_element(v.begin(), v.end()) - v.begin());
 
   const std::size_t contact = spec_.point_contacts.size();
   const auto add = [&](const std::string& constraint, std::size_t tangent, const Expression& mu) {
@@ -94,6 +98,7 @@ void Reader::point_contact(const json& c, const std::string& field, const std::s
   add(name, 0, expression(json("0"), field));
   if (c.contains("friction")) {
     const Expression mu = constant(c["friction"], field + ".friction");
+    range(mu, field + ".friction", "friction '" + mu.text() + "' of contact \"" + name + "\"", true);
     if (d == 2) add(name + "_t", 1, mu);
     else add(name + "_t1", 1, mu), add(name + "_t2", 2, mu);
   }

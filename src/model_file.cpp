@@ -52,6 +52,50 @@ std::vector<Expression> Reader::point(const json& j, const std::string& field, s
   return r;
 }
 
+void Reader::number(const std::string& text, const std::string& field) const {
+  try {
+    (void)parse_scalar<rational>(text);
+    RBHD_THROW_UNLESS(std::isfinite(parse_scalar<double>(text)), "not_a_number", text << " is beyond the range of double (|x| < 1.8e308)");
+  } catch (const Error& e) {
+    fail("not_a_number", field, e.what());
+  }
+}
+
+namespace {
+
+/// Why the value of `e` at `values` is out of range in S, or "": NaN or ±∞, an exact division by
+/// zero, or (when `nonnegative`) a value < 0. A function rational cannot evaluate (not_exact, §3)
+/// is no failure: such a model is evaluated in a floating scalar, where it is checked.
+template <class S> std::string range_failure(const Expression& e, const std::vector<S>& values, bool nonnegative) {
+  S v;
+  try {
+    v = e.evaluate<S>(values);
+  } catch (const Error& err) {
+    if (err.code() == "not_exact") return "";
+    return std::string("is not a number in ") + ScalarTraits<S>::name + " (" + (err.code() == "not_a_number" ? "division by zero" : err.what()) + ")";
+  }
+  if (is_not_finite(v)) return "= " + to_string<S>(v) + " in " + ScalarTraits<S>::name + ", not a finite number";
+  if (nonnegative && v < S(0)) return "= " + to_string<S>(v) + " < 0";
+  return "";
+}
+
+}  // namespace
+
+void Reader::range(const Expression& e, const std::string& field, const std::string& what, bool nonnegative) {
+  std::string why = range_failure<double>(e, constants<double>(), nonnegative);
+  if (why.empty()) why = range_failure<mp50>(e, constants<mp50>(), nonnegative);
+  if (why.empty()) why = range_failure<mp100>(e, constants<mp100>(), nonnegative);
+  if (why.empty()) why = range_failure<rational>(e, constants<rational>(), nonnegative);
+  if (why.empty()) return;
+  // The --param overrides it reads come first: that is where the value was given.
+  std::string given;
+  const std::size_t first = names_.size() - 1 - spec_.parameter_names.size();
+  for (std::size_t i = 0; i < spec_.parameter_names.size(); ++i)
+    if (e.depends_on(first + i) && overrides_.count(spec_.parameter_names[i]))
+      given += "--param " + spec_.parameter_names[i] + "=" + overrides_.at(spec_.parameter_names[i]) + ": ";
+  out_of_range_.push_back(given + field + ": " + what + " " + why);
+}
+
 std::vector<std::string> Reader::name_list(const json& root, const char* key, bool required) const {
   std::vector<std::string> r;
   if (!root.contains(key)) {
@@ -75,6 +119,8 @@ void Reader::read(const json& root, const std::map<std::string, std::string>& ov
                                               "sliding_friction", "configuration_box", "drawing"};
   for (const auto& [key, value] : root.items())
     if (!known.count(key)) fail("model_invalid", key, "unknown field");
+  for (const char* key : {"name", "description"})
+    if (root.contains(key) && !root[key].is_string()) fail("model_invalid", key, "must be a string");
   spec_.source = source_;
   spec_.name = root.value("name", "");
   spec_.description = root.value("description", "");
@@ -88,19 +134,15 @@ void Reader::read(const json& root, const std::map<std::string, std::string>& ov
       spec_.parameter_values.push_back(text(value, "parameters." + key));
     }
   }
+  overrides_ = overrides;
   for (const auto& [key, value] : overrides) {
     auto it = std::find(spec_.parameter_names.begin(), spec_.parameter_names.end(), key);
     if (it == spec_.parameter_names.end()) fail("unknown_name", "--param " + key, "the model has no such parameter");
     spec_.parameter_values[static_cast<std::size_t>(it - spec_.parameter_names.begin())] = value;
   }
   for (std::size_t i = 0; i < spec_.parameter_values.size(); ++i) {
-    try {
-      (void)parse_scalar<rational>(spec_.parameter_values[i]);
-      RBHD_THROW_UNLESS(std::isfinite(parse_scalar<double>(spec_.parameter_values[i])), "not_a_number",
-                        spec_.parameter_values[i] << " is beyond the range of double (|x| < 1.8e308)");
-    } catch (const Error& e) {
-      fail("not_a_number", "parameters." + spec_.parameter_names[i], e.what());
-    }
+    const std::string& name = spec_.parameter_names[i];
+    number(spec_.parameter_values[i], overrides.count(name) ? "--param " + name : "parameters." + name);
   }
   names_ = spec_.names();
   std::set<std::string> seen;
@@ -135,19 +177,35 @@ void Reader::read(const json& root, const std::map<std::string, std::string>& ov
     fail("model_invalid", "constraints", "is required, an array");
   constraints(root["constraints"]);
   if (spec_.K.size() == 0) fail("model_invalid", "constraints", "needs at least one constraint");
+  if (root.contains("sliding_friction") && !root["sliding_friction"].is_string())
+    fail("model_invalid", "sliding_friction", "must be \"coulomb\" or \"none\"");
   const std::string sliding = root.value("sliding_friction", std::string("coulomb"));
   if (sliding == "coulomb") spec_.sliding = SlidingFriction::coulomb;
   else if (sliding == "none") spec_.sliding = SlidingFriction::none;
   else fail("model_invalid", "sliding_friction", "must be \"coulomb\" or \"none\", got \"" + sliding + "\"");
   if (root.contains("configuration_box")) {
+    if (!root["configuration_box"].is_object()) fail("model_invalid", "configuration_box", "must be an object coordinate → [low, high]");
     for (const auto& [key, value] : root["configuration_box"].items()) {
+      const std::string field = "configuration_box." + key;
       if (std::find(spec_.coordinates.begin(), spec_.coordinates.end(), key) == spec_.coordinates.end())
-        fail("unknown_name", "configuration_box." + key, "not a coordinate");
-      if (!value.is_array() || value.size() != 2) fail("model_invalid", "configuration_box." + key, "must be [low, high]");
-      spec_.configuration_box[key] = {text(value[0], "configuration_box." + key), text(value[1], "configuration_box." + key)};
+        fail("unknown_name", field, "not a coordinate");
+      if (!value.is_array() || value.size() != 2) fail("model_invalid", field, "must be [low, high]");
+      const std::string low = text(value[0], field), high = text(value[1], field);
+      number(low, field + "[0]");
+      number(high, field + "[1]");
+      if (!(parse_scalar<rational>(low) < parse_scalar<rational>(high)))
+        out_of_range_.push_back(field + ": [" + low + ", " + high + "] is empty (low < high is needed)");
+      spec_.configuration_box[key] = {low, high};
     }
   }
   if (root.contains("drawing")) drawing(root["drawing"]);
+  // Every value out of its range, each once, in the order of the file (docs/model-format.md §13.1).
+  if (out_of_range_.size() == 1) throw Error("model_invalid", source_ + ": " + out_of_range_[0]);
+  if (!out_of_range_.empty()) {
+    std::string all;
+    for (const auto& p : out_of_range_) all += (all.empty() ? "" : "; ") + p;
+    throw Error("model_invalid", source_ + ": " + std::to_string(out_of_range_.size()) + " values out of range: " + all);
+  }
 }
 
 }  // namespace model_file_detail

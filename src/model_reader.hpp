@@ -64,6 +64,21 @@ class Reader {
   std::vector<Expression> point(const json& j, const std::string& field, std::size_t count) const;
 
   std::vector<std::string> name_list(const json& root, const char* key, bool required) const;
+  /// The exact number `text` of a parameter or a box bound (§4, §11): readable in rational and finite
+  /// in double, else not_a_number naming `field`.
+  void number(const std::string& text, const std::string& field) const;
+
+  /// Records that the constant `e` (parameters only) of `field` is out of the range its field accepts
+  /// (docs/model-format.md §13.1), if it is: finite in every scalar it evaluates in and, if
+  /// `nonnegative`, ≥ 0. `what` names it in the message ("friction 'mu' of constraint "Lt"").
+  void range(const Expression& e, const std::string& field, const std::string& what, bool nonnegative);
+  /// The values of names_ in S: zeros for q, qd, u and t, the parameters read exactly in S.
+  template <class S> std::vector<S> constants() const {
+    std::vector<S> v(names_.size(), S(0));
+    const std::size_t first = names_.size() - 1 - spec_.parameter_values.size();
+    for (std::size_t i = 0; i < spec_.parameter_values.size(); ++i) v[first + i] = parse_scalar<S>(spec_.parameter_values[i]);
+    return v;
+  }
 
   /// The constraints, in order (src/model_constraints.cpp).
   void constraints(const json& C);
@@ -74,6 +89,9 @@ class Reader {
   ModelSpec& spec_;
   std::string source_;
   std::vector<std::string> names_;
+  std::map<std::string, std::string> overrides_;  ///< --param name=value, to name them in errors
+  /// Values out of their range (range()), each once: read() refuses the model with all of them.
+  std::vector<std::string> out_of_range_;
 };
 
 }  // namespace rbhd::model_file_detail

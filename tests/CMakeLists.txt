@@ -39,7 +39,7 @@ gtest_discover_tests(rbhd_properties_search DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=100 seed=20261213")
 
 add_executable(rbhd_io_tests test_io.cpp fuzz_io.cpp test_simulate_models.cpp test_trend.cpp test_guard_search.cpp
-  test_points.cpp test_drawing.cpp test_figure.cpp)
+  test_points.cpp test_drawing.cpp test_figure.cpp test_validation.cpp)
 target_link_libraries(rbhd_io_tests PRIVATE rbhd_testing rbhd_io rapidcheck rapidcheck_gtest)
 target_compile_definitions(rbhd_io_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
 target_compile_options(rbhd_io_tests PRIVATE ${RBHD_WARNINGS})
