@@ -136,6 +136,17 @@ rbhd_cli_test(check_valid "check ${PROJECT_SOURCE_DIR}/examples/models/bar.json"
 rbhd_cli_test(check_warning "check ${golden}/annulus_nobox.json" "-DSTDOUT_MATCH=^valid\n  warning: the model is nonlinear and has no configuration_box")
 rbhd_cli_test(check_invalid "check ${golden}/not_spd.json" -DEXPECT_RC=2
               "-DSTDOUT_MATCH=^invalid\n  model_invalid: the mass matrix M\\(q\\) is not positive definite: pivot 2 .* at q = \\(-2, -1\\) \\(and at 3 more sample points\\)\n$")
+# Values out of their range are refused when the model is read (docs/model-format.md §13.1): check and
+# every op exit 2, naming the field, and the --param that gave the value.
+set(friction ${PROJECT_SOURCE_DIR}/examples/models/floor_friction.json)
+set(mu_refused "constraints\\[1\\]\\.friction: friction 'mu' of constraint .slide. = -0\\.4 < 0")
+rbhd_cli_test(check_negative_friction "check ${golden}/negative_friction.json" -DEXPECT_RC=2 "-DSTDERR_MATCH=^rbhd: model_invalid: .*: ${mu_refused}\n$")
+rbhd_cli_test(guard_param_negative_friction "guard ${friction} --mode floor --q 0,0 --qd 0,0 --u 1,-1 --param mu=-0.4" -DEXPECT_RC=2
+              "-DSTDERR_MATCH=^rbhd: model_invalid: .*: --param mu=-0\\.4: ${mu_refused}\n$")
+rbhd_cli_test(simulate_param_negative_friction "simulate ${friction} --mode floor --q 0,0 --qd 1,0 --u 0,-1 --until 1 --param mu=-0.4" -DEXPECT_RC=2
+              "-DSTDERR_MATCH=--param mu=-0\\.4: ${mu_refused}")
+rbhd_cli_test(query_param_negative_friction "query ${friction} --param mu=-0.4" -DEXPECT_RC=2 "-DSTDERR_MATCH=--param mu=-0\\.4: ${mu_refused}")
+rbhd_cli_test(check_param_zero_friction "check ${friction} --param mu=0" "-DSTDOUT_MATCH=^valid \\(polyhedral")
 # Without a command first, every command is listed (by name and description only, src/cli/main.cpp),
 # and one the line names is set up in full: `--help check` prints check's options.
 rbhd_cli_test(help "--help" "-DSTDOUT_MATCH=Subcommands:\n  modes .*\n  transitions .*\n  check .*\n  query .*\n  achievable .*\n  domain .*\n  flow .*\n  guard .*\n  reset .*\n  simulate .*\n  compare .*\n  figure .*\n  scenarios ")
