@@ -142,7 +142,7 @@ void Reader::read(const json& root, const std::map<std::string, std::string>& ov
   }
   for (std::size_t i = 0; i < spec_.parameter_values.size(); ++i) {
     const std::string& name = spec_.parameter_names[i];
-    number(spec_.parameter_values[i], overrides.count(name) ? "--param " + name : "parameters." + name);
+    number(spec_.parameter_values[i], (overrides.count(name) ? "--param " + name + "=" + spec_.parameter_values[i] + ": " : "") + "parameters." + name);
   }
   names_ = spec_.names();
   std::set<std::string> seen;

@@ -93,7 +93,7 @@ TEST(Validation, ParameterOverridesAreNamedWhereTheyWereGiven) {
   EXPECT_NO_THROW((void)load_model(model_path("floor_friction.json"), {{"mu", "0"}}));
   // Beyond double is not a number at all (docs/protocol.md §5), named as given.
   EXPECT_EQ(read_error(floor_row("m"), {{"m", "1.7e308"}}), "no error");
-  EXPECT_EQ(read_error(floor_row("m"), {{"m", "1e309"}}), "not_a_number: m.json: --param m: 1e309 is beyond the range of double (|x| < 1.8e308)");
+  EXPECT_EQ(read_error(floor_row("m"), {{"m", "1e309"}}), "not_a_number: m.json: --param m=1e309: parameters.m: 1e309 is beyond the range of double (|x| < 1.8e308)");
   EXPECT_EQ(read_error(R"({"coordinates":["x"],"parameters":{"g":"-1e309"},"mass_matrix":[["1"]],"constraints":[{"name":"a","gap":"x"}]})"),
             "not_a_number: m.json: parameters.g: -1e309 is beyond the range of double (|x| < 1.8e308)");
 }
@@ -145,13 +145,17 @@ TEST(Validation, CountsAndTextFieldsHaveTheirRanges) {
             "model_invalid: m.json: coordinates: needs at least one coordinate");
 }
 
-/// The problems of `check` on `text` in `scalar`, one message each.
+/// The problems of `check` on `text` in `scalar`, one message each ("-nan" written "nan": a NaN's sign means nothing).
 std::vector<std::string> check_problems(const std::string& text, const std::string& scalar) {
   Oracle o(parse_model(text, "m.json"));
   const json a = o.answer_line(R"({"op":"check","scalar":")" + scalar + "\"}");
   EXPECT_TRUE(a["ok"].get<bool>()) << a.dump();
   std::vector<std::string> r;
-  for (const auto& p : a["problems"]) r.push_back(p["code"].get<std::string>() + ": " + p["message"].get<std::string>());
+  for (const auto& p : a["problems"]) {
+    std::string m = p["code"].get<std::string>() + ": " + p["message"].get<std::string>();
+    if (const auto at = m.find("-nan"); at != std::string::npos) m.erase(at, 1);
+    r.push_back(m);
+  }
   EXPECT_EQ(a["valid"].get<bool>(), r.empty());
   return r;
 }
@@ -164,14 +168,17 @@ TEST(Validation, CheckRefusesGapsRowsAndPotentialForcesThatAreNotFiniteAtItsSamp
   // Finite at every sample (q = 0, the box's centre and corners): valid, in double and exactly.
   EXPECT_EQ(check_problems(model("1/(x + 3) - y", "1/(y + 3)", "1/(x + 3)"), "double"), std::vector<std::string>{});
   EXPECT_EQ(check_problems(model("1/(x + 3) - y", "1/(y + 3)", "1/(x + 3)"), "rational"), std::vector<std::string>{});
-  // Singular at q = 0 only (5 samples: q = 0, the centre, 4 corners): named once, at the first sample.
+  // Singular at q = 0 only (6 samples: q = 0, the centre, 4 corners): named once, at the first sample.
+  // There the AD row's ∂/∂y of 1/x is 0·∞ = NaN, and so is ∂V/∂y of log(x): not numbers either.
   EXPECT_EQ(check_problems(model("1/x - y", "1", "0"), "double"),
             (std::vector<std::string>{"model_invalid: gap of constraint 'a' is not a finite number: = inf at q = (0, 0)",
-                                      "model_invalid: row A(q) of constraint 'a', ∂/∂x is not a finite number: = -inf at q = (0, 0)"}));
+                                      "model_invalid: row A(q) of constraint 'a', ∂/∂x is not a finite number: = -inf at q = (0, 0)",
+                                      "model_invalid: row A(q) of constraint 'a', ∂/∂y is not a finite number: = nan at q = (0, 0)"}));
   EXPECT_EQ(check_problems(model("y", "1/y", "0"), "double"),
             std::vector<std::string>{"model_invalid: row A(q) of constraint 'at', ∂/∂x is not a finite number: = inf at q = (0, 0)"});
   EXPECT_EQ(check_problems(model("y", "1", "log(x)"), "double"),
-            std::vector<std::string>{"model_invalid: potential force ∂V/∂x is not a finite number: = inf at q = (0, 0)"});
+            (std::vector<std::string>{"model_invalid: potential force ∂V/∂x is not a finite number: = inf at q = (0, 0)",
+                                      "model_invalid: potential force ∂V/∂y is not a finite number: = nan at q = (0, 0)"}));
   EXPECT_EQ(check_problems(model("y", "0/0", "0"), "double"),
             (std::vector<std::string>{"model_invalid: row A(q) of constraint 'at', ∂/∂x is not a finite number: = nan at q = (0, 0) "
                                       "(and at 5 more sample points)"}));
