@@ -93,7 +93,7 @@ void plane(std::ostream& o, double top, const std::vector<Point>& pts, const jso
     q << x, y;
     try {
       return Vec<double>(model.gaps(q));
-    } catch (const std::exception&) {
+    } catch (const Error&) {  // a gap undefined at this point of the plane: left blank
       return Vec<double>(Vec<double>::Constant(static_cast<Eigen::Index>(K.size()), kNaN));
     }
   };

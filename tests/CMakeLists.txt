@@ -231,3 +231,12 @@ if(TARGET rbhd_siconos)
   add_test(NAME peer_siconos_friction COMMAND ${CMAKE_COMMAND} -DRBHD=$<TARGET_FILE:rbhd_cli> -DSICONOS=$<TARGET_FILE:rbhd_siconos>
            -DDIR=${CMAKE_CURRENT_BINARY_DIR}/peer_siconos -P ${CMAKE_CURRENT_SOURCE_DIR}/peers/siconos_friction.cmake)
 endif()
+
+# Internal errors are not statuses (issue 24): an injected failed invariant through the library, the
+# oracle and the command line's exit code (src/cli/text.cpp's exit_code, compiled in).
+add_executable(rbhd_internal_error_tests test_internal_error.cpp ${PROJECT_SOURCE_DIR}/src/cli/text.cpp)
+target_link_libraries(rbhd_internal_error_tests PRIVATE rbhd_testing rbhd_io)
+target_include_directories(rbhd_internal_error_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(rbhd_internal_error_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
+target_compile_options(rbhd_internal_error_tests PRIVATE ${RBHD_WARNINGS})
+gtest_discover_tests(rbhd_internal_error_tests DISCOVERY_TIMEOUT 60)

@@ -34,6 +34,8 @@ void add_error_type(py::module_& m) {
       if (p) std::rethrow_exception(p);
     } catch (const rbhd::Error& e) {
       set_error(e.code(), e.what());
+    } catch (const std::logic_error& e) {  // a failed internal invariant outside an op (RBHD_DEMAND)
+      set_error("internal_error", e.what());
     }
   });
 }

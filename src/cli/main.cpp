@@ -30,9 +30,7 @@ json numbers(const std::string& s) {
   return a;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"rbhd — rigid-body hybrid dynamics with plastic impact: the oracle"};
   app.require_subcommand(1);
   std::string model_path, scalar = "auto", q, qd, u, t;
@@ -261,7 +259,7 @@ int main(int argc, char** argv) {
       fig = rbhd::figure(*oracle, req);
     } catch (const rbhd::Error& e) {
       std::cerr << "rbhd: " << e.code() << ": " << e.what() << "\n";
-      return rbhd::is_query_error(e.code()) ? 1 : 2;
+      return rbhd::cli::error_exit_code(e.code());
     }
     if (!svg.empty()) {
       std::ofstream file(svg);
@@ -315,13 +313,22 @@ int main(int argc, char** argv) {
   } else {
     std::cerr << "rbhd: " << a["error"]["code"].get<std::string>() << ": " << a["error"]["message"].get<std::string>() << "\n";
   }
-  // An execution that stopped on a failure (step_failure, instantaneous_cycle) is not an answer: exit 1.
-  if (op == "simulate" && a["ok"].get<bool>()) {
-    const std::string status = a["status"].get<std::string>();
-    return status == "step_failure" || status == "instantaneous_cycle" ? 1 : 0;
+  return rbhd::cli::exit_code(op, a);
+}
+
+}  // namespace
+
+/// Every command (run). An rbhd::Error that escapes a command's own handling exits with its code's
+/// exit code; any other exception is a failed internal invariant (std::logic_error from RBHD_DEMAND,
+/// rbhd/core/error.hpp): internal_error, exit code 3 (docs/protocol.md §6), never an answer.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const rbhd::Error& e) {
+    std::cerr << "rbhd: " << e.code() << ": " << e.what() << "\n";
+    return rbhd::cli::error_exit_code(e.code());
+  } catch (const std::exception& e) {
+    std::cerr << "rbhd: internal_error: " << e.what() << "\n";
+    return 3;
   }
-  if (op == "compare" && a["ok"].get<bool>()) return a["verdict"] == "agrees" ? 0 : 1;  // like diff(1)
-  if (op == "check" && a["ok"].get<bool>()) return a["valid"].get<bool>() ? 0 : 2;  // an invalid model is a model error
-  if (a["ok"].get<bool>()) return 0;
-  return rbhd::is_query_error(a["error"]["code"].get<std::string>()) ? 1 : 2;
 }

@@ -139,7 +139,7 @@ int run_scenarios(const std::string& action, const std::vector<std::string>& arg
       std::string why;
       try {
         why = check(s, worst);
-      } catch (const std::exception& e) {
+      } catch (const Error& e) {  // a coded error is a scenario not reproduced; a failed invariant is internal_error (main)
         why = e.what();
       }
       failed += !why.empty();

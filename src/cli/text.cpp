@@ -1,6 +1,7 @@
 // The command line's text (docs/protocol.md §3): modes as people write them, read and printed, and
 // every answer printed in the chapter's notation.
 #include "cli/text.hpp"
+#include "rbhd/io/oracle.hpp"
 
 #include <iostream>
 #include <sstream>
@@ -8,6 +9,22 @@
 namespace rbhd::cli {
 
 using json = nlohmann::json;
+
+int error_exit_code(const std::string& code) {
+  if (code == "internal_error") return 3;
+  return is_query_error(code) ? 1 : 2;
+}
+
+int exit_code(const std::string& op, const json& a) {
+  if (!a["ok"].get<bool>()) return error_exit_code(a["error"]["code"].get<std::string>());
+  if (op == "simulate") {
+    const std::string status = a["status"].get<std::string>();
+    return status == "step_failure" || status == "instantaneous_cycle" ? 1 : 0;  // a stop on a failure is not an answer
+  }
+  if (op == "compare") return a["verdict"] == "agrees" ? 0 : 1;  // like diff(1)
+  if (op == "check") return a["valid"].get<bool>() ? 0 : 2;      // an invalid model is a model error
+  return 0;
+}
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> r;

@@ -25,6 +25,16 @@ nlohmann::json mode_names(const ConstraintSet& K, const std::string& option, std
 /// JSON line writes it; a negative zero (−0.0 in double: e.g. −A_k qd with A_k qd = 0) is written 0.
 std::string number_text(const nlohmann::json& x);
 
+/// The exit code of an error code (docs/protocol.md §6): 3 for internal_error (a failed internal
+/// invariant: a bug, not an answer), 1 for an error that means the query could not be answered
+/// (is_query_error), 2 for a usage or model error.
+int error_exit_code(const std::string& code);
+
+/// The exit code of `op`'s answer `a` (docs/protocol.md §6): that of its error, if it is one; else 1
+/// for a simulate run that stopped on a failure (step_failure, instantaneous_cycle) and a compare
+/// whose verdict is not `agrees`, 2 for check of an invalid model, 0 otherwise.
+int exit_code(const std::string& op, const nlohmann::json& a);
+
 /// The answer of `op` for people, in the chapter's notation.
 void print_text(const std::string& op, const nlohmann::json& a, const ConstraintSet& K, bool polyhedral);
 

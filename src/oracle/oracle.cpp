@@ -161,6 +161,7 @@ nlohmann::json Oracle::answer_line(const std::string& line) {
 }
 
 void Oracle::answer_text(const std::string& line, std::string& out) {
+  using oracle::json;
   // The fast way: a flat request line read by simdjson, its answer written directly. Any error, or
   // any line it does not read, takes the general way, whose answer it would have been.
   oracle::FastRequest& r = impl_->fast;
@@ -172,8 +173,16 @@ void Oracle::answer_text(const std::string& line, std::string& out) {
       w.add_top_level("ok", "true");
       oracle::answer_op(*impl_, r.op(), r.scalar(), r, w);
       return;
-    } catch (const std::exception&) {
+    } catch (const oracle::NotFast&) {
       out.resize(start);
+    } catch (const Error&) {
+      out.resize(start);
+    } catch (const std::exception& e) {  // a failed internal invariant: the general way's answer, without doing the op again
+      out.resize(start);
+      json a = oracle::error("internal_error", e.what());
+      if (!r.id_text().empty()) a["id"] = json::parse(r.id_text());
+      out += json_text(a);
+      return;
     }
   }
   out += json_text(answer_line(line));

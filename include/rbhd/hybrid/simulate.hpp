@@ -138,10 +138,11 @@ template <class S> struct Simulation {
   SimulationStats stats;
 };
 
-/// The execution from (I0, x0) at t0 until `until` (or a stop). Never throws once started: an error
-/// inside (singular constraints, a state leaving the domain) stops with step_failure and its message,
-/// keeping everything computed. Errors before starting: not_a_mode, state_not_in_domain, dimension_mismatch,
-/// not_a_number, usage (until before t0, a negative tol, samples < 1).
+/// The execution from (I0, x0) at t0 until `until` (or a stop). An error inside that means a step
+/// failed (singular constraints, a state leaving the domain, … : detail::is_step_failure) stops with
+/// step_failure and its message, keeping everything computed; a failed internal invariant
+/// (std::logic_error) is not a status and propagates. Errors before starting: not_a_mode,
+/// state_not_in_domain, dimension_mismatch, not_a_number, usage (until before t0, a negative tol, samples < 1).
 template <Model Mdl>
 Simulation<typename Mdl::Scalar> simulate(const Mdl& m, Mode I0, const State<typename Mdl::Scalar>& x0,
                                           const InputFunction<typename Mdl::Scalar>& u,

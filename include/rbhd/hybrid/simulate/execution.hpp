@@ -21,13 +21,29 @@
 #include "rbhd/hybrid/simulate/watch.hpp"
 #include "rbhd/hybrid/simulate/zeno.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 namespace rbhd {
 
 namespace detail {
+
+/// Whether an error thrown inside a step means what the status step_failure says: the run reached a
+/// state where the model or the method cannot go on — the step bound or an arc that cannot leave its
+/// start (step_failure), contact equations without a solution (singular_constraints), a reset whose
+/// preconditions the reached state misses (state_not_in_domain), a sliding row without its direction
+/// (slip_required), a state, force or row that is no longer finite (not_a_number), a mass matrix
+/// that is not positive definite there (model_invalid). Anything else — a failed internal invariant
+/// (std::logic_error from RBHD_DEMAND / RBHD_ASSERT), an error of another code — is not an answer and
+/// propagates to the caller (the oracle's internal_error, docs/protocol.md §5).
+inline bool is_step_failure(const Error& e) {
+  static constexpr std::string_view codes[] = {"step_failure", "singular_constraints", "state_not_in_domain",
+                                               "slip_required", "not_a_number", "model_invalid"};
+  return std::find(std::begin(codes), std::end(codes), e.code()) != std::end(codes);
+}
 
 template <Model Mdl> class Execution {
  public:
@@ -111,9 +127,8 @@ template <Model Mdl> class Execution {
         with_dense_stepper(o_.tol, o_.max_step, [&](const auto& stepper) { arc(stepper); });
       }
     } catch (const Error& e) {
+      if (!is_step_failure(e)) throw;
       stop(SimulationStatus::step_failure, std::string(e.code()) + ": " + e.what());
-    } catch (const std::exception& e) {
-      stop(SimulationStatus::step_failure, e.what());
     }
     return std::move(r_);
   }
@@ -207,7 +222,8 @@ template <Model Mdl> class Execution {
     std::optional<Root<S>> root;
     try {
       root = o_.refine(RootQuery<S>{r_.mode, slip_, r_.arcs.back().t0, x_start, c.cause, c.constraint, found.t});
-    } catch (const std::exception&) {
+    } catch (const Error& e) {
+      if (!is_step_failure(e)) throw;
       root.reset();  // the wider model cannot follow the arc (e.g. singular there): the root found stays
     }
     if (root && !(ta <= root->t && root->t <= tb)) root.reset();
