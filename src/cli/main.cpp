@@ -46,9 +46,15 @@ int run(int argc, char** argv) {
     c->add_option("--param", params, "override a parameter: name=value");
     c->add_flag("--json", as_json, "print the JSON-lines answer");
   };
+  std::string snap_distance;
+  bool snap = false;
   const auto state = [&](CLI::App* c) {
     c->add_option("--q", q, "configuration, comma-separated")->required();
     c->add_option("--qd", qd, "velocity, comma-separated")->required();
+    c->add_flag("--snap", snap, "move the state into the mode's domain if it is within --snap-distance: gaps and normal "
+                                "velocities within it made zero (a state typed in double, asked in a wider scalar)");
+    c->add_option("--snap-distance", snap_distance, "with --snap: the largest move of each component, relative "
+                                                    "(default 8·2⁻⁵², 8 ulps of double; docs/protocol.md §4.13)");
   };
   const auto input = [&](CLI::App* c) {
     c->add_option("--u", u, "input, comma-separated");
@@ -230,6 +236,8 @@ int run(int argc, char** argv) {
   if (!t.empty()) req["t"] = t;
   if (explain) req["explain"] = true;
   if (why) req["why"] = true;
+  if (snap) req["snap"] = true;
+  if (!snap_distance.empty()) req["snap_distance"] = snap_distance;
   if (op == "simulate") {
     req["until"] = until;
     if (!tol.empty()) req["tol"] = tol;

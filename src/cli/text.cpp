@@ -112,6 +112,9 @@ std::string margin_text(const json& x) {
 /// The answer for people, in the chapter's notation.
 void print_text(const std::string& op, const json& a, const ConstraintSet& K, bool polyhedral) {
   std::ostream& o = std::cout;
+  if (a.contains("snapped"))  // --snap: the state the answer is about, first
+    o << "snapped to q = " << vec_text(a["snapped"]["q"]) << ", qd = " << vec_text(a["snapped"]["qd"])
+      << " (moved " << number_text(a["snapped"]["distance"]) << " relative)\n";
   if (op == "modes") {
     o << "𝒥 = {";
     for (std::size_t i = 0; i < a["modes"].size(); ++i) o << (i ? ", " : "") << a["modes"][i]["label"].get<std::string>();

@@ -8,6 +8,7 @@
 
 #include "rbhd/io/expression_model.hpp"
 #include "rbhd/rbhd.hpp"
+#include "rbhd/hybrid/snap.hpp"
 #include "rbhd/hybrid/witness.hpp"
 
 #include <functional>
@@ -59,6 +60,20 @@ struct Context {
   template <class S, class R> State<S> state(const R& r) const {
     return State<S>{r.template vector<S>("q", spec.n(), false), r.template vector<S>("qd", spec.n(), false)};
   }
+  /// The request's state moved into D_I by snap (rbhd/hybrid/snap.hpp) when it asks: "snap": true,
+  /// with "snap_distance" ρ (default default_snap_distance, 8·2⁻⁵² relative); `snapped` then holds
+  /// the move, for the answer's "snapped". Without "snap", the state as given ("snap_distance" alone
+  /// is a usage error: it would be silently ignored).
+  template <class S, class R, class Mdl>
+  State<S> state(const R& r, const Mdl& model, Mode I, const Input<S>& in, std::optional<Snapped<S>>& snapped) const {
+    const bool asked = r.flag("snap", false);
+    RBHD_THROW_UNLESS(asked || !r.has("snap_distance"), "usage", "\"snap_distance\" needs \"snap\": true");
+    State<S> x = state<S>(r);
+    if (!asked) return x;
+    const S rho = r.has("snap_distance") ? r.template scalar<S>("snap_distance") : default_snap_distance<S>();
+    snapped = snap(model, I, x, in, rho);
+    return snapped->x;
+  }
   template <class S, class R> Input<S> input(const R& r) const {
     Input<S> in;
     if (r.has("t")) in.t = r.template scalar<S>("t");
@@ -66,6 +81,16 @@ struct Context {
     return in;
   }
 };
+
+/// "snapped": {"distance", "q", "qd"} of an answer whose request asked "snap" (nothing otherwise).
+template <class S, class W> void write_snapped(W& w, const std::optional<Snapped<S>>& s) {
+  if (!s) return;
+  w.key("snapped"), w.begin_object();
+  w.key("distance"), w.number(s->distance);
+  w.key("q"), numbers(w, s->x.q);
+  w.key("qd"), numbers(w, s->x.qd);
+  w.end_object();
+}
 
 // The ops: each writes the object of its answer fields (the dispatch adds "ok" and "id").
 template <class S, class R, class W> void modes_op(Context& c, std::string_view op, const R& r, W& w);  // modes, transitions

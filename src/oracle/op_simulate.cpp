@@ -42,7 +42,8 @@ template <class W> void mode_and_slip(W& w, const Names& n, Mode I, const Slip& 
 
 /// The answer: events, arcs, status, message, final state, stats, the estimated accumulation time
 /// (zeno), the admissible set (ambiguous, no_admissible_mode) and, if recorded, the trajectory.
-template <class S, class W> void write_simulation(W& w, const Names& n, const Simulation<S>& run, bool record) {
+template <class S, class W>
+void write_simulation(W& w, const Names& n, const Simulation<S>& run, bool record, const std::optional<Snapped<S>>& snapped) {
   w.begin_object();
   w.key("accumulation");
   if (run.accumulation) {
@@ -100,6 +101,7 @@ template <class S, class W> void write_simulation(W& w, const Names& n, const Si
   w.key("t"), w.number(run.t);
   w.end_object();
   w.key("message"), w.string(run.message);
+  write_snapped(w, snapped);
   w.key("stats"), w.begin_object();
   w.key("evaluations"), w.unsigned_integer(run.stats.evaluations);
   w.key("events"), w.unsigned_integer(run.events.size());
@@ -141,7 +143,8 @@ template <class S, class R, class W> void simulate_op(Context& c, const R& r, W&
     const Mode I = r.mode(c.spec.K, "mode");
     c.with_model<S>([&](const auto& model) {
       const Input<S> in = c.input<S>(r);  // t and u, then q and qd, then the options
-      const State<S> x0 = c.state<S>(r);
+      std::optional<Snapped<S>> snapped;
+      const State<S> x0 = c.state<S>(r, model, I, in, snapped);
       S until;
       SimulationOptions<S> o = options<S>(c, r, until);
       const Vec<S> u = in.u;
@@ -149,7 +152,7 @@ template <class S, class R, class W> void simulate_op(Context& c, const R& r, W&
       if constexpr (std::is_same_v<S, double>) {
         if (r.flag("refine", true)) o.refine = refinement_in_mp50(c, input);
       }
-      write_simulation(w, c.names, simulate(model, I, x0, input, until, o, in.t), o.record);
+      write_simulation(w, c.names, simulate(model, I, x0, input, until, o, in.t), o.record, snapped);
     });
   }
 }

@@ -28,14 +28,16 @@ template <class S, class R, class W> void domain_op(Context& c, const R& r, W& w
   const Mode I = r.mode(c.spec.K, "mode");
   const bool explain = r.flag("explain", false);
   std::vector<Condition<S>> conditions;
+  std::optional<Snapped<S>> snapped;
   const auto d = c.with_model<S>([&](const auto& model) {
-    const Snapshot<S> x = snapshot(model, c.state<S>(r));
+    const Snapshot<S> x = snapshot(model, c.state<S>(r, model, I, Input<S>{}, snapped));
     if (explain) conditions = explain_domain(x, I);
     return domain(x, I);
   });
   w.begin_object();
   if (explain) w.key("conditions"), write_conditions(w, conditions);
   w.key("in_domain"), w.boolean(d.in_domain);
+  write_snapped(w, snapped);
   w.key("violations"), w.begin_array();
   for (const auto& v : d.violations) {
     w.begin_object();
@@ -51,9 +53,10 @@ template <class S, class R, class W> void domain_op(Context& c, const R& r, W& w
 template <class S, class R, class W> void flow_op(Context& c, const R& r, W& w) {
   const Mode I = r.mode(c.spec.K, "mode");
   const Slip s = r.slip(c.spec.K);
+  std::optional<Snapped<S>> snapped;
   const auto f = c.with_model<S>([&](const auto& model) {
     const Input<S> in = c.input<S>(r);  // before the state: errors are reported in this order
-    return flow(model, I, c.state<S>(r), in, s);
+    return flow(model, I, c.state<S>(r, model, I, in, snapped), in, s);
   });
   w.begin_object();
   w.key("U"), by_name(w, c.names, I, f.U);
@@ -62,6 +65,7 @@ template <class S, class R, class W> void flow_op(Context& c, const R& r, W& w) 
   w.key("motion_unique"), w.boolean(f.motion_unique);
   w.key("qdd"), numbers(w, f.qdd);
   w.key("slip"), slips(w, c.names, f.slip);
+  write_snapped(w, snapped);
   w.end_object();
 }
 
@@ -70,10 +74,11 @@ template <class S, class R, class W> void reset_op(Context& c, const R& r, W& w)
   const Slip s = r.slip(c.spec.K);
   const bool explain = r.flag("explain", false);
   ResetExplanation<S> e;
+  std::optional<Snapped<S>> snapped;
   const auto R_ = c.with_model<S>([&](const auto& model) {
     // With "explain", the input (t, u) too: the guard of I decides whether the state is in G_{I,J}.
     const Input<S> in = explain ? c.input<S>(r) : Input<S>{};
-    const Snapshot<S> x = snapshot(model, c.state<S>(r), in);
+    const Snapshot<S> x = snapshot(model, c.state<S>(r, model, I, in, snapped), in);
     const ResetResult<S> result = reset(x, I, J, s);
     if (explain) e = explain_reset(x, I, J);
     return result;
@@ -87,12 +92,15 @@ template <class S, class R, class W> void reset_op(Context& c, const R& r, W& w)
   w.key("q"), numbers(w, R_.q);
   w.key("qd"), numbers(w, R_.qd);
   w.key("slip"), slips(w, c.names, R_.slip);
+  write_snapped(w, snapped);
   if (explain) w.key("warning"), w.string(e.warning);
   w.end_object();
 }
 
 /// The guard's answer; "impulse"/"qd_plus" in the impulsive case, "lambda"/"qdd" otherwise.
-template <class S, class W> void write_guard(W& w, const Names& n, const GuardResult<S>& g, const GuardExplanation<S>* e = nullptr) {
+template <class S, class W>
+void write_guard(W& w, const Names& n, const GuardResult<S>& g, const GuardExplanation<S>* e = nullptr,
+                 const std::optional<Snapped<S>>& snapped = std::nullopt) {
   const bool iv = g.kind == Case::impulsive;
   w.begin_object();
   w.key("admissible"), w.begin_array();
@@ -131,6 +139,7 @@ template <class S, class W> void write_guard(W& w, const Names& n, const GuardRe
   w.end_array();
   w.key("outlet"), w.boolean(g.outlet);
   w.key("scope"), names(w, g.scope);
+  write_snapped(w, snapped);
   w.key("stays"), w.boolean(g.stays);
   w.key("touching"), names(w, g.touching);
   w.key("trend_decided"), w.boolean(g.decided);
@@ -157,17 +166,18 @@ template <class S, class R, class W> void guard_op(Context& c, const R& r, W& w)
   // answer is then the enumeration's, which is the guard's (tests/properties_guard.cpp).
   const bool explain = r.flag("explain", false);
   std::optional<GuardExplanation<S>> e;
+  std::optional<Snapped<S>> snapped;
   const auto g = c.with_model<S>([&](const auto& model) {
     // "max_trend_order": 0 … 64 (default 6, rbhd/hybrid/trend.hpp); errors are reported in the order
     // the fields are read here: max_trend_order, t, u, q, qd.
     const int order = r.has("max_trend_order") ? r.integer_in("max_trend_order", 0, 64) : default_trend_order;
     const Input<S> in = c.input<S>(r);
-    const Snapshot<S> x = snapshot(model, c.state<S>(r), in);
+    const Snapshot<S> x = snapshot(model, c.state<S>(r, model, I, in, snapped), in);
     if (!explain) return guard(x, I, order);
     e = explain_guard(x, I, order);
     return e->result;
   });
-  write_guard(w, c.names, g, e ? &*e : nullptr);
+  write_guard(w, c.names, g, e ? &*e : nullptr, snapped);
 }
 
 RBHD_ORACLE_OPS(domain_op)

@@ -53,11 +53,11 @@ std::string_view fields_of(std::string_view op) {
       {"modes", "explain"},
       {"transitions", ""},
       {"achievable", "u t why"},
-      {"domain", "mode q qd explain"},
-      {"flow", "mode q qd u t slip"},
-      {"reset", "from to q qd slip explain u t"},
-      {"guard", "mode q qd u t max_trend_order explain"},
-      {"simulate", "mode q qd u t until tol max_step output_step samples max_events trajectory drift zeno_width zeno refine"},
+      {"domain", "mode q qd explain snap snap_distance"},
+      {"flow", "mode q qd u t slip snap snap_distance"},
+      {"reset", "from to q qd slip explain u t snap snap_distance"},
+      {"guard", "mode q qd u t max_trend_order explain snap snap_distance"},
+      {"simulate", "mode q qd u t until tol max_step output_step samples max_events trajectory drift zeno_width zeno refine snap snap_distance"},
       {"compare", "csv rows columns mode u gap_tol vel_tol tol trajectory"}};
   for (const auto& [name, list] : fields)
     if (name == op) return list;
