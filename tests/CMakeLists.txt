@@ -240,3 +240,9 @@ target_include_directories(rbhd_internal_error_tests PRIVATE ${PROJECT_SOURCE_DI
 target_compile_definitions(rbhd_internal_error_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
 target_compile_options(rbhd_internal_error_tests PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_internal_error_tests DISCOVERY_TIMEOUT 60)
+# --snap (issue 24): states typed in double asked in mp50 and rational (tests/test_snap.cpp).
+add_executable(rbhd_snap_tests test_snap.cpp)
+target_link_libraries(rbhd_snap_tests PRIVATE rbhd_testing rbhd_io)
+target_compile_definitions(rbhd_snap_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
+target_compile_options(rbhd_snap_tests PRIVATE ${RBHD_WARNINGS})
+gtest_discover_tests(rbhd_snap_tests DISCOVERY_TIMEOUT 60)
