@@ -450,7 +450,7 @@ TEST(Oracle, UnknownFieldsAreUsageErrors) {
   const json a = ask(o, line);
   ASSERT_FALSE(a["ok"].get<bool>());
   EXPECT_EQ(a["error"]["code"], "usage");
-  EXPECT_EQ(a["error"]["message"], "unknown field \"uu\" for op guard (it reads: op, id, scalar, mode, q, qd, u, t, max_trend_order, explain)");
+  EXPECT_EQ(a["error"]["message"], "unknown field \"uu\" for op guard (it reads: op, id, scalar, mode, q, qd, u, t, max_trend_order, explain, snap, snap_distance)");
   std::string text;
   o.answer_text(line, text);
   EXPECT_EQ(text, json_text(a));
