@@ -53,11 +53,11 @@ std::string_view fields_of(std::string_view op) {
       {"modes", "explain"},
       {"transitions", ""},
       {"achievable", "u t why"},
-      {"domain", "mode q qd explain"},
-      {"flow", "mode q qd u t slip"},
-      {"reset", "from to q qd slip explain u t"},
-      {"guard", "mode q qd u t max_trend_order explain"},
-      {"simulate", "mode q qd u t until tol max_step output_step samples max_events trajectory drift zeno_width zeno refine"},
+      {"domain", "mode q qd explain snap snap_distance"},
+      {"flow", "mode q qd u t slip snap snap_distance"},
+      {"reset", "from to q qd slip explain u t snap snap_distance"},
+      {"guard", "mode q qd u t max_trend_order explain snap snap_distance"},
+      {"simulate", "mode q qd u t until tol max_step output_step samples max_events trajectory drift zeno_width zeno refine snap snap_distance"},
       {"compare", "csv rows columns mode u gap_tol vel_tol tol trajectory"}};
   for (const auto& [name, list] : fields)
     if (name == op) return list;
@@ -161,6 +161,7 @@ nlohmann::json Oracle::answer_line(const std::string& line) {
 }
 
 void Oracle::answer_text(const std::string& line, std::string& out) {
+  using oracle::json;
   // The fast way: a flat request line read by simdjson, its answer written directly. Any error, or
   // any line it does not read, takes the general way, whose answer it would have been.
   oracle::FastRequest& r = impl_->fast;
@@ -172,8 +173,16 @@ void Oracle::answer_text(const std::string& line, std::string& out) {
       w.add_top_level("ok", "true");
       oracle::answer_op(*impl_, r.op(), r.scalar(), r, w);
       return;
-    } catch (const std::exception&) {
+    } catch (const oracle::NotFast&) {
       out.resize(start);
+    } catch (const Error&) {
+      out.resize(start);
+    } catch (const std::exception& e) {  // a failed internal invariant: the general way's answer, without doing the op again
+      out.resize(start);
+      json a = oracle::error("internal_error", e.what());
+      if (!r.id_text().empty()) a["id"] = json::parse(r.id_text());
+      out += json_text(a);
+      return;
     }
   }
   out += json_text(answer_line(line));
