@@ -52,6 +52,23 @@ target_link_libraries(rbhd_battery_tests PRIVATE rbhd_testing rbhd_io)
 target_compile_definitions(rbhd_battery_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
 target_compile_options(rbhd_battery_tests PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_battery_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+# Every CSV rbhd simulate writes is a candidate rbhd compare agrees with (issue 24): battery scenes under
+# random output options through the oracle, and the command line's own round trip on three example models.
+add_executable(rbhd_csv_tests test_csv_compare.cpp battery.cpp)
+target_link_libraries(rbhd_csv_tests PRIVATE rbhd_testing rbhd_io)
+target_compile_definitions(rbhd_csv_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
+target_compile_options(rbhd_csv_tests PRIVATE ${RBHD_WARNINGS})
+gtest_discover_tests(rbhd_csv_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+# csv_compare.cmake: simulate --csv at output steps 0.25, 0.1, 0.0625 and the default, then compare: exit 0, agrees.
+function(rbhd_csv_compare_test name model run)  # ARGN: compare's own options (the run's constant --u)
+  add_test(NAME cli_csv_compare_${name}
+           COMMAND ${CMAKE_COMMAND} -DRBHD=$<TARGET_FILE:rbhd_cli> -DMODEL=${PROJECT_SOURCE_DIR}/examples/models/${model} "-DRUN=${run}"
+                   "-DCOMPARE=${ARGN}" -DDIR=${CMAKE_CURRENT_BINARY_DIR}/csv_compare_${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/csv_compare.cmake)
+endfunction()
+rbhd_csv_compare_test(ball ball.json "--mode {} --q 0,1 --qd 1,0 --until 2")
+rbhd_csv_compare_test(chapter chapter.json "--mode {} --q 0,0 --qd 1,0 --u 0,-10 --until 4" "--u 0,-10")
+rbhd_csv_compare_test(rocking_block rocking_block.json "--mode L,Lt --q 0,1.0449208736014398,0.1 --qd 0,0,0 --until 3")
+rbhd_csv_compare_test(rocking_block_zeno_continue rocking_block.json "--mode L,Lt --q 0,1.0449208736014398,0.1 --qd 0,0,0 --until 3 --zeno continue")
 
 # The walkthrough runs as a test, and the packaging test builds a consumer of the installed tree.
 add_test(NAME walkthrough COMMAND chapter_walkthrough)

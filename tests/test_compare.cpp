@@ -355,6 +355,72 @@ TEST(CompareCsv, TheCandidateInputIsPiecewiseLinearAndTakesTheLaterRowAtAJump) {
   EXPECT_EQ(candidate_input(c, 5)[0], 14);
 }
 
+/// Rows [t, x, y, ẋ, ẏ] as the ball's candidate CSV, each number to `digits` significant digits.
+std::string ball_csv(const json& rows, const std::string& name, int digits = 17, const std::string& extra_header = "") {
+  const std::string path = ::testing::TempDir() + "rbhd_compare_" + name + ".csv";
+  std::ofstream f(path);
+  f.precision(digits);
+  f << "t,q_x,q_y,qd_x,qd_y" << extra_header << "\n";
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      f << (i ? "," : "");
+      if (r[i].is_string()) f << r[i].get<std::string>();
+      else f << r[i].get<double>();
+    }
+    f << "\n";
+  }
+  return path;
+}
+
+// A sampler's duplicate (issue 24): a row that repeats the one before it — the same t and state to the
+// digits written, the same j where there is a j column — is read as one row, not as an event at its t
+// (which dated the impact at t = 0 when the first row was written twice); two rows at one t with another
+// velocity, or another j, stay two: an event.
+TEST(CompareCsv, ARepeatedRowIsReadAsOneRowNotAsAnEvent) {
+  const ModelSpec spec = load_model(model_path("ball.json"));
+  const json drop = drop_rows(0.01, 1, [](double) { return std::pair{0.0, 0.0}; });
+  json doubled = json::array();
+  for (std::size_t i = 0; i < drop.size(); ++i) {
+    doubled.push_back(drop[i]);
+    if (i == 0 || i == 30) doubled.push_back(drop[i]);  // the start and a row in flight, written twice
+  }
+  const std::string path = ball_csv(doubled, "repeated");
+  const CandidateTrajectory c = read_candidate_csv(spec, path);
+  ASSERT_EQ(c.size(), drop.size());  // the impact's two rows (another velocity) stay two
+  EXPECT_EQ(c.where[1], "row 3 (line 4)");  // row 2 repeats row 1
+  std::size_t jumps = 0;
+  for (std::size_t i = 1; i < c.size(); ++i) jumps += c.t[i] == c.t[i - 1];
+  EXPECT_EQ(jumps, 1u);
+  Oracle o(load_model(model_path("ball.json")));
+  const json a = compare_csv(o, path);
+  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+  EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
+  ASSERT_EQ(a["events"].size(), 1u);
+  EXPECT_NEAR(a["events"][0]["t_candidate"].get<double>(), T, 1e-12);
+
+  // To the candidate's own precision, 6 significant digits here: within a unit in the 6th digit a repeat, one
+  // row; two units off, or a velocity where there was none, two rows.
+  const std::string head = "0,0,1,0,0\n", tail = "0.1,0,0.950951,0,-0.981234\n";
+  for (const auto& [repeat, rows] : {std::pair{"0,0,0.999999,0,0\n", 2u}, std::pair{"0,0,1,0,-0\n", 2u},
+                                     std::pair{"0,0,0.99998,0,0\n", 3u}, std::pair{"0,0,1,0,-1e-06\n", 3u}}) {
+    const std::string file = ::testing::TempDir() + "rbhd_compare_digits.csv";
+    std::ofstream(file) << "t,q_x,q_y,qd_x,qd_y\n" << head << repeat << tail;
+    EXPECT_EQ(read_candidate_csv(spec, file).size(), rows) << repeat;
+  }
+  // With a j column, the same state at one t under two j is an event's two rows (a non-impulsive one); under one j, a repeat.
+  for (const auto& [j, rows] : {std::pair{"0", 2u}, std::pair{"1", 3u}}) {
+    const std::string file = ::testing::TempDir() + "rbhd_compare_j.csv";
+    std::ofstream(file) << "t,j,q_x,q_y,qd_x,qd_y\n0,0,0,1,0,0\n0," << j << ",0,1,0,0\n0.1,1,0,0.95095,0,-0.981\n";
+    EXPECT_EQ(read_candidate_csv(spec, file).size(), rows) << j;
+  }
+  // Two rows that are one leave one: not a trajectory.
+  const std::string file = ::testing::TempDir() + "rbhd_compare_one.csv";
+  std::ofstream(file) << "t,q_x,q_y,qd_x,qd_y\n0,0,1,0,0\n0,0,1,0,0\n";
+  const json e = compare_csv(o, file);
+  EXPECT_EQ(e["error"]["code"], "dimension_mismatch") << e.dump();
+  EXPECT_NE(e["error"]["message"].get<std::string>().find("it has 1 once the 1 that repeat"), std::string::npos) << e.dump();
+}
+
 TEST(CompareCsv, Rfc4180QuotedFieldsHoldCommasQuotesAndLineBreaks) {
   std::istringstream in("a,\"b,c\",\"say \"\"hi\"\"\"\r\n1,\"two\nlines\",3\n\n4,5,6");
   std::vector<std::size_t> lines;

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -71,16 +72,49 @@ std::string csv_field(const std::string& s) {
 
 namespace {
 
+/// A cell without its surrounding blanks.
+std::string trimmed(const std::string& cell) {
+  const std::size_t b = cell.find_first_not_of(" \t"), e = cell.find_last_not_of(" \t");
+  return b == std::string::npos ? std::string() : cell.substr(b, e - b + 1);
+}
+
 /// A cell as a finite double; not_a_number naming the place otherwise.
 double number(const std::string& cell, const std::string& where, const std::string& column) {
-  std::size_t b = cell.find_first_not_of(" \t"), e = cell.find_last_not_of(" \t");
-  const std::string s = b == std::string::npos ? std::string() : cell.substr(b, e - b + 1);
+  const std::string s = trimmed(cell);
   double v = 0;
   const char* first = s.data() + (!s.empty() && s[0] == '+' ? 1 : 0);
   const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), v);
   RBHD_THROW_UNLESS(!s.empty() && ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(v), "not_a_number",
                     where << ", column '" << column << "': '" << cell << "' is not a finite number");
   return v;
+}
+
+/// The significant digits a number cell is written with: "0.4515" → 4, "-1.25e-3" → 3, "0" → 0.
+int significant_digits(const std::string& cell) {
+  const std::string s = trimmed(cell);
+  const std::size_t end = std::min(s.find_first_of("eE"), s.size()), first = s.find_first_of("123456789");
+  if (first == std::string::npos || first >= end) return 0;
+  int digits = 0;
+  for (std::size_t i = first; i < end; ++i) digits += s[i] >= '0' && s[i] <= '9';
+  return digits;
+}
+
+/// Whether row b repeats row a (a sampler's duplicate, not an event): every text column the same text;
+/// every number column both empty, or both numbers within `relative` of the larger.
+bool repeats(const std::vector<std::string>& a, const std::vector<std::string>& b, const std::vector<std::size_t>& numbers,
+             const std::vector<std::size_t>& texts, double relative) {
+  for (std::size_t c : texts)
+    if (trimmed(a[c]) != trimmed(b[c])) return false;
+  for (std::size_t c : numbers) {
+    const std::string x = trimmed(a[c]), y = trimmed(b[c]);
+    if (x.empty() || y.empty()) {
+      if (x.empty() != y.empty()) return false;
+      continue;
+    }
+    const double u = number(x, "", ""), v = number(y, "", "");  // both read already
+    if (std::abs(u - v) > relative * std::max(std::abs(u), std::abs(v))) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -133,6 +167,22 @@ CandidateTrajectory candidate_from_cells(const ModelSpec& spec, const std::vecto
                     source << ": the header gives " << cu.size() << " of the " << spec.inputs.size() << " input columns " << inputs
                            << " (a candidate gives its input u as every u_ column or none)");
   RBHD_THROW_UNLESS(rows.size() >= 2, "dimension_mismatch", source << ": a trajectory needs at least two rows, it has " << rows.size());
+  // A row that repeats the one before it is read as one row with it: the same t, j and mode (where
+  // given), and q_, qd_, lambda_, u_ within one unit in the p-th significant digit, p the candidate's own
+  // precision, the most digits a number cell of it is written with (at least 4 roundings of a double).
+  std::vector<std::size_t> numbers = cq, texts;
+  numbers.insert(numbers.end(), cqd.begin(), cqd.end());
+  numbers.insert(numbers.end(), cu.begin(), cu.end());
+  for (const auto& k : cl)
+    if (k) numbers.push_back(*k);
+  for (const char* name : {"j", "mode"})
+    if (column.count(name)) texts.push_back(column[name]);
+  int digits = 1;
+  for (const auto& row : rows)
+    for (std::size_t c : numbers)
+      if (c < row.size()) digits = std::max(digits, significant_digits(row[c]));
+  const double relative = std::max(std::pow(10.0, 1 - digits), 4 * std::numeric_limits<double>::epsilon());
+  std::size_t kept = 0;  // the row the last one kept was read from
   const auto n = spec.n();
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& row = rows[i];
@@ -154,16 +204,19 @@ CandidateTrajectory candidate_from_cells(const ModelSpec& spec, const std::vecto
       if (!cl[k] || row[*cl[k]].find_first_not_of(" \t") == std::string::npos) continue;
       lambda[k] = number(row[*cl[k]], source + ": " + at, "lambda_" + spec.K[k].name);
     }
-    if (!cu.empty()) {
-      Vec<double> u(static_cast<Eigen::Index>(cu.size()));
-      for (std::size_t j = 0; j < cu.size(); ++j) u[static_cast<Eigen::Index>(j)] = number(row[cu[j]], source + ": " + at, "u_" + spec.inputs[j]);
-      r.u.push_back(std::move(u));
-    }
+    Vec<double> u(static_cast<Eigen::Index>(cu.size()));
+    for (std::size_t j = 0; j < cu.size(); ++j) u[static_cast<Eigen::Index>(j)] = number(row[cu[j]], source + ": " + at, "u_" + spec.inputs[j]);
+    if (!r.t.empty() && t == r.t.back() && repeats(rows[kept], row, numbers, texts, relative)) continue;
+    kept = i;
+    if (!cu.empty()) r.u.push_back(std::move(u));
     r.t.push_back(t);
     r.x.push_back(std::move(x));
     r.lambda.push_back(std::move(lambda));
     r.where.push_back(at);
   }
+  RBHD_THROW_UNLESS(r.size() >= 2, "dimension_mismatch",
+                    source << ": a trajectory needs at least two rows, it has " << r.size() << " once the " << rows.size() - r.size()
+                           << " that repeat the row before them are read as one with it");
   return r;
 }
 

@@ -5,7 +5,9 @@
 // naming the columns t, q_<coordinate>…, qd_<coordinate>… and optionally lambda_<constraint>… and
 // u_<input>… (the input the candidate ran with, per row: every input of the model or none); any other
 // column is ignored, so `rbhd simulate --csv` output is a candidate. Rows are in non-decreasing t (two
-// rows at one t are a jump: the state before and after an event).
+// rows at one t are a jump: the state before and after an event). A row that repeats the row before it —
+// the same t, and its q_, qd_, lambda_ and u_ equal to the digits their cells are written with, its j and
+// mode columns (where given) the same text — is a sampler's duplicate, not an event: it is read as one row.
 #pragma once
 
 #include "rbhd/io/model_file.hpp"
@@ -38,7 +40,10 @@ std::vector<std::vector<std::string>> read_csv_records(std::istream& in, const s
 /// The candidate from a header and its rows of cells (text). Errors name the row and the column:
 /// dimension_mismatch (a missing t/q_/qd_ column, a row of the wrong length, fewer than two rows, some
 /// but not all u_ columns, a u_ column that names no input of the model),
-/// not_a_number (a cell that is not a finite number), parse_error (t decreasing).
+/// not_a_number (a cell that is not a finite number), parse_error (t decreasing). A row that repeats the one
+/// before it (the file's head) is read as one with it; "equal to the digits written": within one unit in
+/// the p-th significant digit of the larger, p the most significant digits a number cell of the candidate
+/// has (6 for C's %g, 17 for a double written to round trip; at least 4 roundings of a double).
 CandidateTrajectory candidate_from_cells(const ModelSpec& spec, const std::vector<std::string>& header,
                                          const std::vector<std::vector<std::string>>& rows, const std::string& source,
                                          const std::vector<std::string>& where);

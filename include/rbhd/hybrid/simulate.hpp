@@ -77,8 +77,10 @@ template <class S> struct SimulationOptions {
   /// of the size of tol would cost event times their last digits), 1 in mp50/mp100 (a restart costs
   /// the extrapolation its order; their tolerances are far below the digits asked of them).
   S drift = std::is_same_v<S, double> ? S(0) : S(1);
-  S output_step = S(0);        ///< dense output every output_step (0: the end of each step)
-  bool record = true;          ///< keep the trajectory samples
+  S output_step = S(0);        ///< dense output on each arc at its start and every output_step after it (0: the end of each step)
+  /// Keep the trajectory: the output points, each event's instant and `until`, one Sample per (t, j) — two
+  /// at an event's t (before it, at its j, and after it), one at every other instant (docs/protocol.md §4.10).
+  bool record = true;
   S zeno_width = S(1e-6);      ///< follow accumulating impacts until t∞'s bracket is this narrow (relative)
   ZenoPolicy zeno = ZenoPolicy::stop;
   /// Called at most twice a second of wall-clock time with the time reached and the events so far.

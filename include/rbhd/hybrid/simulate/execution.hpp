@@ -243,7 +243,7 @@ template <Model Mdl> class Execution {
       return p;
     };
     start = read(std::move(start));
-    S next_output = r_.t;
+    std::size_t next_output = 0;  // the arc's output points are t0 + k·output_step, k from 0
     while (true) {
       RBHD_THROW_UNLESS(r_.stats.steps < o_.max_steps, "step_failure",
                         "more than " << o_.max_steps << " integration steps (options.max_steps) before t = " << to_string(r_.t));
@@ -280,8 +280,10 @@ template <Model Mdl> class Execution {
           found->t = root->t;
           x = std::move(root->x);
         }
-        // The output up to the event ends with the event's own state (the refined one, if asked again).
+        // The output up to the event ends with the event's own state (the refined one, if asked again),
+        // an output point or not: the event's rows are this one and settle's after it.
         record_until(next_output, found->t, [&](const S& t) { return t == found->t ? x : dense(t); });
+        sample(found->t, x);
         event(*found, std::move(x), w, b, dense);
         return;
       }
@@ -292,6 +294,7 @@ template <Model Mdl> class Execution {
         r_.t = until_;
         r_.x = dense(until_);
         project_.onto(r_.t, input(r_.t), r_.x, r_.mode);  // the final state is the simulator's own too
+        sample(r_.t, r_.x);  // the output ends at `until`, an output point or not
         return;
       }
       // Drift of a_I(q) = 0 and A_I qd = 0 within the tolerance is the integration error itself and
@@ -372,17 +375,24 @@ template <Model Mdl> class Execution {
     settle(c.cause, c.constraint, ahead);
   }
 
-  template <class Dense> void record_until(S& next, const S& t, const Dense& dense) {
+  /// The output points of the current arc up to t: with an output_step, its start t0 and t0 + k·output_step
+  /// (k counted, so no rounding accumulates) not yet recorded; else t itself, the end of a step.
+  template <class Dense> void record_until(std::size_t& k, const S& t, const Dense& dense) {
     if (!o_.record) return;
     if (o_.output_step > S(0)) {
-      for (; !(t < next); next += o_.output_step) sample(next, dense(next));
+      const S t0 = r_.arcs.back().t0;
+      for (S next = t0 + S(k) * o_.output_step; !(t < next); next = t0 + S(++k) * o_.output_step) sample(next, dense(next));
     } else {
       sample(t, dense(t));
     }
   }
 
+  /// A dense output point at the current transition count j. One per instant and j (docs/protocol.md §4.10):
+  /// a point at the (t, j) of the last one is that one — an arc's start, already settle's sample; an event
+  /// or `until` on an output point. The two rows of an event differ in j.
   void sample(const S& t, const State<S>& x) {
     if (!o_.record) return;
+    if (!r_.trajectory.empty() && r_.trajectory.back().t == t && r_.trajectory.back().j == r_.events.size()) return;
     const Snapshot<S> s = snap(t, x);
     r_.trajectory.push_back({t, r_.events.size(), r_.mode, x.q, x.qd, acceleration(s).second, s.gap});
   }
