@@ -98,7 +98,7 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
   // Events, aligned.
   r.events = reference_events(r.reference);
   r.candidate_events = candidate_events(K, c, rows, o.gap_tol, r.vel_tol);
-  r.extra_events = align(r.events, r.candidate_events, c.t, c.t.back() - c.t.front());
+  r.extra_events = align(r.events, r.candidate_events, c.t, c.t.back() - c.t.front(), o.tol);
   for (const auto& e : r.events)
     if (!e.t_candidate) r.first_discrepancy = std::min(r.first_discrepancy.value_or(e.t_reference), e.t_reference);
   for (const auto& e : r.extra_events) r.first_discrepancy = std::min(r.first_discrepancy.value_or(e.t), e.t);

@@ -45,11 +45,12 @@ std::vector<MatchedEvent> reference_events(const Simulation<double>& run);
 
 /// Aligns the two event lists in order, the least total cost taken: a match needs equal from and to
 /// and costs |dt| / span; a run of consecutive reference events, all between the two rows around one
-/// candidate event (its row before and its row: the candidate cannot see between them), matches that
-/// event when the run goes from its from to its to, at the same cost per reference event, marked
+/// candidate event (its row before and its row: the candidate cannot see between them; within tol (1 + |t|)
+/// of them, the agreement asked of an event time, as when the row before is the event's own instant),
+/// matches that event when the run goes from its from to its to, at the same cost per reference event, marked
 /// unresolved; each unmatched event costs 1. `t` are the candidate's row times. Fills t_candidate and
 /// candidate, returns the unmatched candidate events.
 std::vector<CandidateEvent> align(std::vector<MatchedEvent>& reference, const std::vector<CandidateEvent>& candidate,
-                                  const std::vector<double>& t, double span);
+                                  const std::vector<double>& t, double span, double tol);
 
 }  // namespace rbhd::compare_detail

@@ -122,7 +122,7 @@ std::vector<MatchedEvent> reference_events(const Simulation<double>& run) {
 }
 
 std::vector<CandidateEvent> align(std::vector<MatchedEvent>& ref, const std::vector<CandidateEvent>& cand, const std::vector<double>& t,
-                                  double span) {
+                                  double span, double tol) {
   const std::size_t m = ref.size(), n = cand.size();
   const double scale = span > 0 ? span : 1;
   std::vector<CandidateEvent> extra;
@@ -139,8 +139,12 @@ std::vector<CandidateEvent> align(std::vector<MatchedEvent>& ref, const std::vec
     for (; j < n; ++j) extra.push_back(cand[j]);
     return extra;
   }
-  // The rows around candidate event j: the reference events between them are one change to the candidate.
-  const auto window = [&](std::size_t j) { return std::pair{t[cand[j].row - 1], t[cand[j].row]}; };
+  // The rows around candidate event j, widened by tol (1 + |t|): the reference events between them are one
+  // change to the candidate (a reference event a rounding before the candidate's row at its own instant too).
+  const auto window = [&](std::size_t j) {
+    const double lo = t[cand[j].row - 1], hi = t[cand[j].row];
+    return std::pair{lo - tol * (1 + std::abs(lo)), hi + tol * (1 + std::abs(hi))};
+  };
   // cost(i, j): the least cost of aligning ref[i..] with cand[j..]; take(i, j): its first step — 0: ref[i]
   // unmatched, −1: cand[j] unmatched, L ≥ 1: ref[i..i+L) matched to cand[j].
   std::vector<double> cost((m + 1) * (n + 1), 0);
