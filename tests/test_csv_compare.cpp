@@ -5,14 +5,9 @@
 // one longer than the run, or none; "zeno" stop or continue; refined roots or not — and the file handed
 // back to the compare op against the same model. The trajectory has one row per (t, j), so two rows at one
 // t only at an event, and spans the run; the file reads back row for row (no row repeats another); and
-// compare finds no difference for the boxes, the bars and the rocking blocks.
-//
-// Not for the other families: there compare differs from rbhd's own CSV whatever the output step, the
-// default included, where it reads the contact set from a row's state — a sliding contact sampled at its
-// velocity's zero (the rod's or the V-groove's slip reversing) reads as stuck; a stick-to-slip from rest
-// at the start cannot be dated from the rows after it; vel_tol, gap_tol over the median row spacing, reads a
-// slow slip as stuck at 1e-3 spacing (the disk), and the row after a touch (impact and liftoff at one
-// instant, the double pendulum) as touching. Their scenes are checked for the rows and the read-back only.
+// compare finds no difference, for every family: it reads the candidate's contact sets from its mode and
+// j columns (a slip sampled at its reversal, a touch's row after it), its vel_tol does not depend on the
+// row spacing, and its reference follows a slip's reversal within an arc (src/compare/dense.cpp).
 #include "battery.hpp"
 
 #include "rbhd/compare/candidate.hpp"
@@ -32,23 +27,19 @@ namespace {
 
 using json = nlohmann::json;
 
-/// Whether compare reads the family's contact sets from its rows (the head of this file).
-bool compared(const std::string& family) { return family == "box" || family == "bar" || family == "rocking"; }
-
-/// Double scenes, at the default tolerance (the reference's): first the compared families' — 2 boxes, 2 bars
-/// and 3 rocking blocks, 7 scenes for the 7 output choices —, then 2 of each other family. 15 in all.
+/// Double scenes, at the default tolerance (the reference's): the first 4 of each family, 28 in all
+/// (about 15 s here; 40 of each family under another seed, 280, all agree too, in 2.5 minutes).
 std::vector<Scene> scenes() {
-  const std::map<std::string, int> wanted{{"box", 2}, {"bar", 2}, {"rocking", 3}};
-  std::vector<Scene> first, then;
-  std::map<std::string, int> taken;
+  std::map<std::string, std::vector<Scene>> by_family;
   for (Scene x : generate()) {
-    if (x.scalar != "double") continue;
-    const int n = wanted.count(x.family) ? wanted.at(x.family) : 2;
+    if (x.scalar != "double" || by_family[x.family].size() == 4) continue;
     x.tol = "0";
-    if (taken[x.family]++ < n) (compared(x.family) ? first : then).push_back(x);
+    by_family[x.family].push_back(x);
   }
-  first.insert(first.end(), then.begin(), then.end());
-  return first;
+  std::vector<Scene> all;
+  for (const auto& f : families())
+    for (const auto& x : by_family[f]) all.push_back(x);
+  return all;
 }
 
 struct Options {
@@ -60,7 +51,7 @@ struct Options {
   }
 };
 
-/// Options for scene i: the output steps in turn (each of them on a compared scene), zeno and refine drawn
+/// Options for scene i: the output steps in turn (so each family meets 4 of the 7), zeno and refine drawn
 /// from a fixed seed.
 Options options(std::size_t i, double until, std::mt19937_64& rng) {
   Options o;
@@ -82,7 +73,7 @@ Options options(std::size_t i, double until, std::mt19937_64& rng) {
 TEST(CsvCompare, EveryOwnCsvIsACandidateThatAgrees) {
   std::mt19937_64 rng(20261224);
   const std::vector<Scene> all = scenes();
-  ASSERT_EQ(all.size(), 2 * families().size() + 1);
+  ASSERT_EQ(all.size(), 4 * families().size());
   for (std::size_t i = 0; i < all.size(); ++i) {
     const Scene& s = all[i];
     const Options opt = options(i, std::stod(s.until), rng);
@@ -117,11 +108,11 @@ TEST(CsvCompare, EveryOwnCsvIsACandidateThatAgrees) {
       ASSERT_TRUE(file.good());
     }
     EXPECT_EQ(read_candidate_csv(oracle.spec(), path).size(), rows.size()) << "a row of the file repeats the one before it";
-    if (!compared(s.family)) continue;
     const json c = oracle.answer(json{{"op", "compare"}, {"csv", path}});
     ASSERT_TRUE(c["ok"].get<bool>()) << c.dump();
     EXPECT_TRUE(c["differences"].empty()) << c["differences"].dump();
     EXPECT_EQ(c["verdict"], "agrees");
+    EXPECT_EQ(c["start"]["contact_sets"], "candidate");
     EXPECT_TRUE(c["extra_events"].empty()) << c["extra_events"].dump();
   }
 }

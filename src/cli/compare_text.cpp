@@ -35,7 +35,8 @@ void print_compare(std::ostream& o, const json& a, const ConstraintSet& K) {
   o << "verdict: " << a["verdict"].get<std::string>();
   if (!a["difference"].is_null()) o << " — " << a["difference"].get<std::string>();
   o << "\nstart: mode " << mode(K, a["start"]["mode"]) << " (first state moved " << num(a["start"]["projection"])
-    << " onto its manifold); reference: " << a["reference"]["status"].get<std::string>() << " at t = " << num(a["reference"]["t"]) << ", "
+    << " onto its manifold; contact sets "
+    << (a["start"]["contact_sets"] == "candidate" ? "from its mode column" : "inferred from its rows") << "); reference: " << a["reference"]["status"].get<std::string>() << " at t = " << num(a["reference"]["t"]) << ", "
     << a["reference"]["events"] << " events, under "
     << (a["reference"]["input"] == "candidate" ? "the candidate's input (its u_ columns)" : "the constant input") << "\n";
   o << "events (reference → candidate):" << (a["events"].empty() ? " none" : "") << "\n";

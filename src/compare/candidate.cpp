@@ -117,6 +117,49 @@ bool repeats(const std::vector<std::string>& a, const std::vector<std::string>& 
   return true;
 }
 
+/// A mode cell: the label ConstraintSet::label writes — the chapter's names run together ("12", "0" for
+/// the empty mode) when every name is one character, else the set in braces ("{BL,BLt}", "{}") — or the
+/// names separated by commas without braces. unknown_constraint or not_a_mode, naming the place, otherwise.
+Mode mode_cell(const ConstraintSet& K, const std::string& cell, const std::string& where) {
+  std::string s = trimmed(cell);
+  bool chapter = true;  // ConstraintSet::label's rule for running the names together
+  for (std::size_t k = 0; k < K.size(); ++k) chapter = chapter && K[k].name.size() == 1 && K[k].name != "0";
+  const bool braced = s.size() >= 2 && s.front() == '{' && s.back() == '}';
+  if (braced) s = s.substr(1, s.size() - 2);
+  std::vector<std::string> names;
+  if (chapter && !braced && s.find(',') == std::string::npos) {
+    if (s != "0")
+      for (char ch : s) names.emplace_back(1, ch);
+  } else {
+    std::stringstream in(s);
+    for (std::string name; std::getline(in, name, ',');)
+      if (!trimmed(name).empty()) names.push_back(trimmed(name));
+  }
+  Mode I;
+  for (const auto& name : names) {
+    std::size_t k = 0;
+    try {
+      k = K.index(name);
+    } catch (const Error& e) {
+      throw Error(e.code(), where + ", column 'mode': '" + cell + "' names '" + name + "', which is no constraint of the model");
+    }
+    I = I.with(k);
+  }
+  RBHD_THROW_UNLESS(K.alpha_closed(I), "not_a_mode",
+                    where << ", column 'mode': '" << cell << "' holds a tangential row without its normal (not a mode)");
+  return I;
+}
+
+/// A j cell: a count (a non-negative integer); not_a_number naming the place otherwise.
+std::size_t count_cell(const std::string& cell, const std::string& where) {
+  const std::string s = trimmed(cell);
+  std::size_t v = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  RBHD_THROW_UNLESS(!s.empty() && ec == std::errc() && ptr == s.data() + s.size(), "not_a_number",
+                    where << ", column 'j': '" << cell << "' is not a count of events (a non-negative integer)");
+  return v;
+}
+
 }  // namespace
 
 CandidateTrajectory candidate_from_cells(const ModelSpec& spec, const std::vector<std::string>& header,
@@ -182,6 +225,10 @@ CandidateTrajectory candidate_from_cells(const ModelSpec& spec, const std::vecto
     for (std::size_t c : numbers)
       if (c < row.size()) digits = std::max(digits, significant_digits(row[c]));
   const double relative = std::max(std::pow(10.0, 1 - digits), 4 * std::numeric_limits<double>::epsilon());
+  r.precision = relative;
+  // The candidate's own contact modes and arcs (rbhd simulate --csv writes both).
+  const std::optional<std::size_t> cmode = column.count("mode") ? std::optional(column["mode"]) : std::nullopt;
+  const std::optional<std::size_t> cj = column.count("j") ? std::optional(column["j"]) : std::nullopt;
   std::size_t kept = 0;  // the row the last one kept was read from
   const auto n = spec.n();
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -206,9 +253,13 @@ CandidateTrajectory candidate_from_cells(const ModelSpec& spec, const std::vecto
     }
     Vec<double> u(static_cast<Eigen::Index>(cu.size()));
     for (std::size_t j = 0; j < cu.size(); ++j) u[static_cast<Eigen::Index>(j)] = number(row[cu[j]], source + ": " + at, "u_" + spec.inputs[j]);
+    const Mode I = cmode ? mode_cell(spec.K, row[*cmode], source + ": " + at) : Mode();
+    const std::size_t j = cj ? count_cell(row[*cj], source + ": " + at) : 0;
     if (!r.t.empty() && t == r.t.back() && repeats(rows[kept], row, numbers, texts, relative)) continue;
     kept = i;
     if (!cu.empty()) r.u.push_back(std::move(u));
+    if (cmode) r.mode.push_back(I);
+    if (cj) r.j.push_back(j);
     r.t.push_back(t);
     r.x.push_back(std::move(x));
     r.lambda.push_back(std::move(lambda));

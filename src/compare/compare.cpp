@@ -29,16 +29,6 @@ std::string vec(const Vec<double>& v) {
   return s + ")";
 }
 
-/// The M-orthogonal projection of qd onto ker A_I (the rows of I at s).
-Vec<double> project_velocity(const Snapshot<double>& s, Mode I, const Vec<double>& qd) {
-  if (I.empty()) return qd;
-  Mat<double> A(static_cast<Eigen::Index>(I.size()), s.n());
-  Eigen::Index r = 0;
-  for (auto k : I.indices()) A.row(r++) = s.A.row(static_cast<Eigen::Index>(k));
-  const Mat<double> W = A * s.Minv * A.transpose();
-  return qd - s.Minv * A.transpose() * W.completeOrthogonalDecomposition().solve(Vec<double>(A * qd));
-}
-
 /// The first state moved onto mode I's manifold (a_k = 0 for its normals, A_I qd = 0): Newton steps.
 State<double> project_start(const CompareModel& m, Mode I, double t, State<double> x) {
   const ConstraintSet& K = *m.K;
@@ -67,16 +57,17 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
   const ConstraintSet& K = *m.K;
   const std::size_t N = c.size();
   Comparison r;
-  // The velocity tolerance: a velocity that moves a gap by gap_tol in one (median) row spacing.
+  // The velocity tolerance: a velocity that is zero at the agreement asked of a state (tol) or at the
+  // candidate's own digits, whichever is coarser, relative to the size of the velocity terms Σ_i |A_ki qd_i|
+  // over the trajectory (Tolerance's rule, rbhd/core/scalar.hpp) — its model's and its own scales, not its
+  // sampling.
+  Rows rows = contact_rows(m, c);
   r.vel_tol = o.vel_tol;
   if (!(r.vel_tol > 0)) {
-    std::vector<double> dt;
-    for (std::size_t i = 1; i < N; ++i)
-      if (c.t[i] > c.t[i - 1]) dt.push_back(c.t[i] - c.t[i - 1]);
-    std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
-    r.vel_tol = dt.empty() ? o.gap_tol : o.gap_tol / dt[dt.size() / 2];
+    const double terms = *std::max_element(rows.vel_scale.begin(), rows.vel_scale.end());
+    r.vel_tol = std::max(o.tol, c.precision) * (1 + terms);
   }
-  const Rows rows = contact_rows(m, c, o.gap_tol, r.vel_tol);
+  contact_sets(K, c, rows, o.gap_tol, r.vel_tol);
 
   // The start: the first row, in the given or inferred mode, on that mode's manifold.
   for (auto k : K.normals().indices())
@@ -84,6 +75,7 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
                       c.source << ": " << c.where[0] << ": the first state penetrates '" << K[k].name << "': its gap is "
                                << rows.gap[0][static_cast<Eigen::Index>(k)] << " < −gap_tol = " << -o.gap_tol);
   r.start_mode = o.mode.value_or(rows.set[0]);
+  r.candidate_modes = !c.mode.empty();
   RBHD_THROW_UNLESS(r.start_mode.subset_of(K.all()) && K.alpha_closed(r.start_mode), "not_a_mode",
                     "the mode " << K.label(r.start_mode) << " holds a tangential row without its normal");
   const State<double> x0 = project_start(m, r.start_mode, c.t[0], c.x[0]);
@@ -151,11 +143,12 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
     std::vector<double> E(N);
     for (std::size_t i = 0; i < N; ++i) E[i] = 0.5 * c.x[i].qd.dot(m.snapshot(c.t[i], c.x[i]).M * c.x[i].qd) + m.potential(c.x[i].q);
     for (std::size_t i = 1; i < N; ++i)
-      if (rows.set[i] == rows.set[i - 1] && E[i] - E[i - 1] > r.energy.max_gain) r.energy.max_gain = E[i] - E[i - 1], r.energy.t = c.t[i];
+      if (rows.set[i] == rows.set[i - 1] && (c.j.empty() || c.j[i] == c.j[i - 1]) && E[i] - E[i - 1] > r.energy.max_gain) r.energy.max_gain = E[i] - E[i - 1], r.energy.t = c.t[i];
     for (const auto& e : r.candidate_events) r.energy.at_events.push_back({e.t, E[e.row] - E[e.row - 1]});
   }
 
-  // The plastic reset (9) at each candidate impact, from its own velocity just before it — not at an
+  // The plastic reset (9) at each candidate impact, from its own velocity just before it (a row since the
+  // previous event approaching the impacting normal; none: a normal that joined at rest, nothing to check) — not at an
   // event matched to several reference events, whose row after it is not the state right after the impact.
   std::vector<bool> unresolved(r.candidate_events.size(), false);
   for (const auto& e : r.events)
@@ -170,8 +163,10 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
     }
     if (!impacting) continue;
     const auto kc = static_cast<Eigen::Index>(*impacting);
+    // The last row approaching it since the previous event (the rows of the arc the impact ends).
+    const std::size_t since = ci > 0 ? r.candidate_events[ci - 1].row : 0;
     std::optional<std::size_t> pre;
-    for (std::size_t p = e.row; p-- > 0;)
+    for (std::size_t p = e.row; p-- > since;)
       if (c.t[p] <= e.t && rows.vel[p][kc] < -r.vel_tol) { pre = p; break; }
     if (!pre) continue;
     const State<double>& xp = c.x[*pre];
@@ -221,7 +216,7 @@ Comparison compare(const CompareModel& m, const CandidateTrajectory& c, const Co
         }
         const double ln = c.lambda[i][K.alpha(k)].value_or(0), bound = s.mu[ki] * ln;
         if (std::abs(*l) > bound + eps) r.force_violations.push_back({c.t[i], i, k, "outside_friction_cone", std::abs(*l) - bound});
-        if (std::abs(rows.vel[i][ki]) > r.vel_tol && *l * rows.vel[i][ki] > eps)
+        if (!rows.set[i].contains(k) && std::abs(rows.vel[i][ki]) > r.vel_tol && *l * rows.vel[i][ki] > eps)
           r.force_violations.push_back({c.t[i], i, k, "friction_not_opposing_sliding", *l * rows.vel[i][ki]});
       }
     }

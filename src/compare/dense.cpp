@@ -3,9 +3,20 @@
 
 #include "rbhd/hybrid/flow.hpp"
 
+#include <Eigen/QR>
+
 #include <algorithm>
 
 namespace rbhd::compare_detail {
+
+Vec<double> project_velocity(const Snapshot<double>& s, Mode I, const Vec<double>& qd) {
+  if (I.empty()) return qd;
+  Mat<double> A(static_cast<Eigen::Index>(I.size()), s.n());
+  Eigen::Index r = 0;
+  for (auto k : I.indices()) A.row(r++) = s.A.row(static_cast<Eigen::Index>(k));
+  const Mat<double> W = A * s.Minv * A.transpose();
+  return qd - s.Minv * A.transpose() * W.completeOrthogonalDecomposition().solve(Vec<double>(A * qd));
+}
 
 DenseReference::DenseReference(const Simulation<double>& run, Mode start_mode, const State<double>& start, double t0,
                                const std::function<Snapshot<double>(double, const State<double>&)>& snapshot) {
@@ -14,8 +25,6 @@ DenseReference::DenseReference(const Simulation<double>& run, Mode start_mode, c
   std::vector<Mode> mode(arcs, start_mode);
   std::vector<Slip> slip(arcs);
   for (std::size_t j = 1; j < arcs; ++j) mode[j] = run.events[j - 1].to, slip[j] = run.events[j - 1].slip;
-  for (const auto& a : run.arcs)
-    if (a.j < arcs) slip[a.j] = a.slip;
   const auto add = [&](std::size_t j, double t, const State<double>& x) {
     auto& k = arcs_[j];
     if (!k.empty() && !(t > k.back().t)) return;
@@ -40,13 +49,45 @@ DenseReference::DenseReference(const Simulation<double>& run, Mode start_mode, c
     const auto& last = run.events.empty() ? nullptr : &run.events.back();
     if (!last || last->cause != EventCause::zeno_limit) add(arcs - 1, run.t, run.x);
   }
+  // An arc j whose slip turns within it (a sliding row's velocity reversing: the execution's arcs of one j,
+  // Arc::slip each) is one piece per slip, split at the reversal's knot (a step end), which both pieces hold:
+  // q̈ jumps there, and a cubic across it would smear the jump over the steps around it.
+  std::vector<std::vector<Knot>> pieces;
+  std::vector<Slip> piece_slip;
+  std::vector<Mode> piece_mode;
   for (std::size_t j = 0; j < arcs; ++j) {
+    std::vector<std::pair<double, Slip>> turns;  // (the t from which it holds, the slip) of j's later arcs
+    bool first = true;
+    for (const auto& a : run.arcs) {
+      if (a.j != j) continue;
+      if (first) slip[j] = a.slip, first = false;
+      else turns.push_back({a.t0, a.slip});
+    }
+    std::vector<Knot> k = std::move(arcs_[j]);
+    Slip current = slip[j];
+    for (const auto& [t, next] : turns) {
+      const auto it = std::find_if(k.begin(), k.end(), [t = t](const Knot& x) { return x.t >= t; });
+      std::vector<Knot> before(k.begin(), it);
+      if (it != k.end() && it->t == t) before.push_back(*it);  // the reversal's knot ends this piece and starts the next
+      k.erase(k.begin(), it);
+      pieces.push_back(std::move(before)), piece_slip.push_back(current), piece_mode.push_back(mode[j]);
+      current = next;
+    }
+    pieces.push_back(std::move(k)), piece_slip.push_back(current), piece_mode.push_back(mode[j]);
+  }
+  arcs_ = std::move(pieces);
+  for (std::size_t j = 0; j < arcs_.size(); ++j) {
     auto& k = arcs_[j];
     for (std::size_t i = 0; i < k.size(); ++i) {
-      try {
-        k[i].qdd = flow(snapshot(k[i].t, k[i].x), mode[j], slip[j]).qdd;
-      } catch (const Error&) {  // a knot F_I cannot evaluate (rounding at a corner): the chord's slope
-        k[i].qdd = Vec<double>();
+      // F_I at the knot; where its A_I qd is a rounding off 0 (outside D_I at Tolerance's rule, as a step
+      // end in a mode at rest on a corner is), at its velocity projected onto ker A_I (a rounding's move).
+      for (int attempt = 0; attempt < 2 && k[i].qdd.size() == 0; ++attempt) {
+        try {
+          Snapshot<double> s = snapshot(k[i].t, k[i].x);
+          if (attempt == 1) s = snapshot(k[i].t, State<double>{k[i].x.q, project_velocity(s, piece_mode[j], k[i].x.qd)});
+          k[i].qdd = flow(s, piece_mode[j], piece_slip[j]).qdd;
+        } catch (const Error&) {  // a knot F_I cannot evaluate (rounding at a corner): the chord's slope, below
+        }
       }
     }
     for (std::size_t i = 0; i < k.size(); ++i) {

@@ -7,15 +7,15 @@
 
 namespace rbhd::compare_detail {
 
-/// The reference execution as piecewise cubic Hermite curves, one per arc: q from (q, qd) and qd from
-/// (qd, q̈) at the knots (the execution's step ends, its event states, q̈ from F_I at each), so the
-/// error between knots is O(h⁴) in both.
+/// The reference execution as piecewise cubic Hermite curves, one per arc and slip (a sliding row's
+/// reversal within an arc starts a new one): q from (q, qd) and qd from (qd, q̈) at the knots (the
+/// execution's step ends, its event states, q̈ from F_I at each), so the error between knots is O(h⁴) in both.
 class DenseReference {
  public:
   DenseReference(const Simulation<double>& run, Mode start_mode, const State<double>& start, double t0,
                  const std::function<Snapshot<double>(double, const State<double>&)>& snapshot);
-  /// The reference states at t, one per arc whose span holds t (two at an event instant, in order:
-  /// before, after); empty outside the execution.
+  /// The reference states at t, one per piece whose span holds t (two at an event instant, in order:
+  /// before, after, and at a reversal); empty outside the execution.
   std::vector<State<double>> at(double t) const;
 
  private:
@@ -27,12 +27,21 @@ class DenseReference {
   std::vector<std::vector<Knot>> arcs_;
 };
 
-/// Per candidate row: the gaps a_α(k)(q) and velocities A_k qd of every constraint k, and the contact set.
+/// The M-orthogonal projection of qd onto ker A_I (the rows of I at s).
+Vec<double> project_velocity(const Snapshot<double>& s, Mode I, const Vec<double>& qd);
+
+/// Per candidate row: the gaps a_α(k)(q) and velocities A_k qd of every constraint k, the size of the
+/// terms of those velocities (max over k of Σ_i |A_ki qd_i|, the scale of Tolerance), and the contact set.
 struct Rows {
   std::vector<Vec<double>> gap, vel;
+  std::vector<double> vel_scale;
   std::vector<Mode> set;
 };
-Rows contact_rows(const CompareModel& m, const CandidateTrajectory& c, double gap_tol, double vel_tol);
+/// The gaps, velocities and their scales of every row (the sets are left to contact_sets).
+Rows contact_rows(const CompareModel& m, const CandidateTrajectory& c);
+/// The contact sets of the rows: the candidate's own mode column where it has one, else the rule of
+/// rbhd/compare/compare.hpp at each row.
+void contact_sets(const ConstraintSet& K, const CandidateTrajectory& c, Rows& r, double gap_tol, double vel_tol);
 /// The contact set of one row (the rule of rbhd/compare/compare.hpp).
 Mode contact_set(const ConstraintSet& K, const Vec<double>& gap, const Vec<double>& vel, double gap_tol, double vel_tol);
 

@@ -20,7 +20,7 @@ Mode contact_set(const ConstraintSet& K, const Vec<double>& gap, const Vec<doubl
   return I;
 }
 
-Rows contact_rows(const CompareModel& m, const CandidateTrajectory& c, double gap_tol, double vel_tol) {
+Rows contact_rows(const CompareModel& m, const CandidateTrajectory& c) {
   Rows r;
   for (std::size_t i = 0; i < c.size(); ++i) {
     Snapshot<double> s;
@@ -31,9 +31,14 @@ Rows contact_rows(const CompareModel& m, const CandidateTrajectory& c, double ga
     }
     r.gap.push_back(s.gap);
     r.vel.push_back(s.A * s.qd);
-    r.set.push_back(contact_set(*m.K, r.gap.back(), r.vel.back(), gap_tol, vel_tol));
+    r.vel_scale.push_back(s.A.rows() == 0 ? 0.0 : Vec<double>(s.A.cwiseAbs() * s.qd.cwiseAbs()).maxCoeff());
   }
   return r;
+}
+
+void contact_sets(const ConstraintSet& K, const CandidateTrajectory& c, Rows& r, double gap_tol, double vel_tol) {
+  r.set.clear();
+  for (std::size_t i = 0; i < c.size(); ++i) r.set.push_back(c.mode.empty() ? contact_set(K, r.gap[i], r.vel[i], gap_tol, vel_tol) : c.mode[i]);
 }
 
 namespace {
@@ -50,9 +55,92 @@ std::optional<double> first_zero(const CandidateTrajectory& c, std::size_t from,
   return std::nullopt;
 }
 
+/// Where normal n's gap, extrapolated from row a on — g + v τ + ½ ȧ τ², its gap and velocity at a and the
+/// acceleration of the velocity from row a − 1 (when row a − 1 is of the same arc, `first` on) —, reaches
+/// 0 within [t_a, t_{a+1}]: the impact is dated on the approach, not between it and the row after the
+/// plastic reset (there the gap's slope jumps, and a chord through row a + 1 lands on t_{a+1}).
+std::optional<double> impact_from(const CandidateTrajectory& c, const Rows& r, std::size_t first, std::size_t a, std::size_t n) {
+  const double g = idx(r.gap[a], n), v = idx(r.vel[a], n);
+  const double acc = a > first && c.t[a] > c.t[a - 1] ? (v - idx(r.vel[a - 1], n)) / (c.t[a] - c.t[a - 1]) : 0.0;
+  const double disc = v * v - 2 * acc * g, den = -v + std::sqrt(std::max(disc, 0.0));
+  if (!(g > 0) || disc < 0 || !(den > 0)) return std::nullopt;
+  return std::clamp(c.t[a] + 2 * g / den, c.t[a], c.t[a + 1]);  // the root of least τ, in the form without cancellation
+}
+
+/// The instant of the change of contact set between rows k − 1 and k, read from the rows (the previous
+/// event's first row is `previous`): where a joining normal's gap reaches 0, a joining tangential's slip
+/// reaches 0, or a leaving constraint's velocity extrapolates back to 0 from the rows after it. Each on the
+/// candidate's data, interpolated or extrapolated to the crossing; nothing when no row says.
+std::optional<double> crossing(const ConstraintSet& K, const CandidateTrajectory& c, const Rows& r, std::size_t previous, std::size_t k,
+                               double gap_tol, double vel_tol) {
+  const Mode from = r.set[k - 1], to = r.set[k], joined = to.minus(from), left = from.minus(to);
+  for (auto j : (joined & K.normals()).indices()) {
+    // Rows from the previous event on where j touches but separates are j leaving, not joining: a
+    // rocking block's impact of one corner at θ = 0 has the other's gap at 0 too, moving away.
+    std::size_t from_row = previous;
+    while (from_row < k && idx(r.gap[from_row], j) <= gap_tol && idx(r.vel[from_row], j) > vel_tol) ++from_row;
+    std::optional<double> t = first_zero(c, from_row, k, [&](std::size_t a) { return idx(r.gap[a], j); });
+    // The gap reaching 0 only at row k (touching there, after the reset): extrapolated from row k − 1.
+    if (t && k > from_row && idx(r.gap[k - 1], j) > 0 && *t > c.t[k - 1])
+      if (const auto e = impact_from(c, r, std::max(from_row, previous), k - 1, j)) t = e;
+    for (std::size_t b = from_row; b <= k && !t; ++b)
+      if (idx(r.gap[b], j) <= gap_tol) t = c.t[b];
+    if (t) return t;
+  }
+  for (auto j : joined.minus(K.normals()).indices()) {
+    // The slip s of row k − 1 (still slipping), signed so that it is positive there. It sticks at row k:
+    // its slope jumps there, so its zero is extrapolated from the two slipping rows before k, k − 2 and k − 1
+    // when both are of this arc and s decreases, else interpolated between k − 1 and k.
+    const double sign = idx(r.vel[k - 1], j) < 0 ? -1 : 1;
+    const auto slip = [&](std::size_t a) { return sign * idx(r.vel[a], j); };
+    if (k >= previous + 2 && c.t[k - 1] > c.t[k - 2] && slip(k - 2) > slip(k - 1) && slip(k - 1) > 0)
+      return std::clamp(c.t[k - 1] + slip(k - 1) * (c.t[k - 1] - c.t[k - 2]) / (slip(k - 2) - slip(k - 1)), c.t[k - 1], c.t[k]);
+    if (const auto t = first_zero(c, k - 1, k, slip)) return t;
+  }
+  for (auto j : left.indices()) {
+    if (k + 1 >= c.size() || !(c.t[k + 1] > c.t[k])) break;
+    const double v0 = std::abs(idx(r.vel[k], j)), v1 = std::abs(idx(r.vel[k + 1], j));
+    if (v1 > v0) return std::clamp(c.t[k] - v0 * (c.t[k + 1] - c.t[k]) / (v1 - v0), c.t[previous], c.t[k]);
+  }
+  return std::nullopt;
+}
+
+/// Whether a and b are one instant, to the rounding of an extrapolated time (the liftoff after a plastic
+/// impact read back from the rows after it lands an ulp or two off the jump's t).
+bool same_instant(double a, double b) { return std::abs(a - b) <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(b)); }
+
+/// The events of a candidate that writes its own mode (and j): a row whose mode or j differs from the row
+/// before it. Dated at the instant of a t written twice, else where crossing() reads it; every normal
+/// outside the set before that approached at row k − 1 and touches at row k (within gap_tol) was touched —
+/// a touch, an impact and a liftoff at one instant, leaves the mode unchanged and is a bounce.
+std::vector<CandidateEvent> events_from_columns(const ConstraintSet& K, const CandidateTrajectory& c, const Rows& r, double gap_tol, double vel_tol) {
+  std::vector<CandidateEvent> events;
+  std::size_t previous = 0;
+  for (std::size_t k = 1; k < c.size(); ++k) {
+    const Mode from = r.set[k - 1], to = r.set[k];
+    if (from == to && (c.j.empty() || c.j[k] == c.j[k - 1])) continue;
+    Mode touched = to;
+    for (auto n : K.normals().minus(from).indices())
+      if (idx(r.gap[k], n) <= gap_tol && idx(r.vel[k - 1], n) < -vel_tol) touched = touched.with(n);
+    std::optional<double> t = c.t[k] == c.t[k - 1] ? std::optional(c.t[k]) : crossing(K, c, r, previous, k, gap_tol, vel_tol);
+    for (auto n : touched.minus(to).indices())  // a touch between rows: where the approach reaches the surface
+      if (!t) t = impact_from(c, r, previous, k - 1, n);
+    const double te = t.value_or(c.t[k]);
+    if (!events.empty() && same_instant(te, events.back().t)) {
+      events.back().to = to, events.back().touched = events.back().touched | touched;
+      events.back().bounce = events.back().from == to && !touched.minus(to).empty();
+    } else {
+      events.push_back({te, k, from, to, from == to && !touched.minus(to).empty(), touched});
+    }
+    previous = k;
+  }
+  return events;
+}
+
 }  // namespace
 
 std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const CandidateTrajectory& c, const Rows& r, double gap_tol, double vel_tol) {
+  if (!c.mode.empty()) return events_from_columns(K, c, r, gap_tol, vel_tol);
   std::vector<CandidateEvent> events;
   std::size_t previous = 0;  // the row of the previous event (or the first row)
   for (std::size_t k = 1; k < c.size(); ++k) {
@@ -70,39 +158,16 @@ std::vector<CandidateEvent> candidate_events(const ConstraintSet& K, const Candi
       continue;
     }
     // The instant: a jump written as two rows at one t, if there is one since the previous event;
-    // else a joining normal's gap reaching 0, a joining tangential's velocity reaching 0, or a
-    // leaving constraint's velocity extrapolated back to 0 from the rows after it.
+    // else where the rows read the change (crossing).
     std::optional<double> t;
     // (Not the jump right after the previous event's row when it leaves the set unchanged: that is the
     // previous event's own, read early — its row before the jump already showed the new set.)
     for (std::size_t i = previous + 1; i <= k && !t; ++i)
       if (c.t[i] == c.t[i - 1] && !(previous > 0 && i == previous + 1 && r.set[i] == r.set[previous])) t = c.t[i];
-    const Mode joined = to.minus(from), left = from.minus(to);
-    for (auto j : (joined & K.normals()).indices()) {
-      if (t) break;
-      // Rows from the previous event on where j touches but separates are j leaving, not joining: a
-      // rocking block's impact of one corner at θ = 0 has the other's gap at 0 too, moving away.
-      std::size_t from_row = previous;
-      while (from_row < k && idx(r.gap[from_row], j) <= gap_tol && idx(r.vel[from_row], j) > vel_tol) ++from_row;
-      t = first_zero(c, from_row, k, [&](std::size_t a) { return idx(r.gap[a], j); });
-      for (std::size_t b = from_row; b <= k && !t; ++b)
-        if (idx(r.gap[b], j) <= gap_tol) t = c.t[b];
-    }
-    for (auto j : joined.minus(K.normals()).indices()) {
-      if (t) break;
-      const double sign = idx(r.vel[previous], j) < 0 ? -1 : 1;
-      t = first_zero(c, previous, k, [&](std::size_t a) { return sign * idx(r.vel[a], j); });
-    }
-    for (auto j : left.indices()) {
-      if (t || k + 1 >= c.size() || !(c.t[k + 1] > c.t[k])) break;
-      const double v0 = std::abs(idx(r.vel[k], j)), v1 = std::abs(idx(r.vel[k + 1], j));
-      if (v1 > v0) t = std::clamp(c.t[k] - v0 * (c.t[k + 1] - c.t[k]) / (v1 - v0), c.t[previous], c.t[k]);
-    }
+    if (!t) t = crossing(K, c, r, previous, k, gap_tol, vel_tol);
     const double te = t.value_or(c.t[k]);
-    // A chain: at the previous event's instant, to the rounding of an extrapolated time (the liftoff
-    // after a plastic impact read back from the rows after it lands an ulp or two off the jump's t).
-    const auto same_instant = [&](double a) { return std::abs(te - a) <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(a)); };
-    if (!events.empty() && same_instant(events.back().t) && !events.back().bounce) events.back().to = to, events.back().touched = events.back().touched | to;
+    // A chain: at the previous event's instant.
+    if (!events.empty() && same_instant(te, events.back().t) && !events.back().bounce) events.back().to = to, events.back().touched = events.back().touched | to;
     else events.push_back({te, k, from, to, false, to});
     previous = k;
   }

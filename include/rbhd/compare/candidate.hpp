@@ -3,7 +3,8 @@
 //
 // Read from CSV (RFC 4180: a quoted field may hold commas, quotes as "" and line breaks) with a header
 // naming the columns t, q_<coordinate>…, qd_<coordinate>… and optionally lambda_<constraint>… and
-// u_<input>… (the input the candidate ran with, per row: every input of the model or none); any other
+// u_<input>… (the input the candidate ran with, per row: every input of the model or none), mode (its
+// contact mode per row, the label rbhd writes: "0", "12", "{BL,BLt}") and j (its arc per row); any other
 // column is ignored, so `rbhd simulate --csv` output is a candidate. Rows are in non-decreasing t (two
 // rows at one t are a jump: the state before and after an event). A row that repeats the row before it —
 // the same t, and its q_, qd_, lambda_ and u_ equal to the digits their cells are written with, its j and
@@ -29,6 +30,13 @@ struct CandidateTrajectory {
   bool has_lambda = false;            ///< some lambda_ column was given
   /// Per row: the candidate's input u (the u_<input> columns); empty when it gives none.
   std::vector<Vec<double>> u;
+  /// Per row: the candidate's own contact mode (its mode column); empty when it has none.
+  std::vector<Mode> mode;
+  /// Per row: the candidate's arc (its j column, a count of its events); empty when it has none.
+  std::vector<std::size_t> j;
+  /// The relative precision of its number cells: one unit in the p-th significant digit, p the most
+  /// significant digits a number cell has (at least 4 roundings of a double).
+  double precision = 0;
   std::vector<std::string> where;     ///< per row: "row 3 (line 4)", for messages
   std::size_t size() const { return t.size(); }
 };
@@ -40,7 +48,9 @@ std::vector<std::vector<std::string>> read_csv_records(std::istream& in, const s
 /// The candidate from a header and its rows of cells (text). Errors name the row and the column:
 /// dimension_mismatch (a missing t/q_/qd_ column, a row of the wrong length, fewer than two rows, some
 /// but not all u_ columns, a u_ column that names no input of the model),
-/// not_a_number (a cell that is not a finite number), parse_error (t decreasing). A row that repeats the one
+/// not_a_number (a cell that is not a finite number, a j cell that is not a count), parse_error (t
+/// decreasing), unknown_constraint (a mode cell naming no constraint of the model), not_a_mode (a mode
+/// cell holding a tangential row without its normal). A row that repeats the one
 /// before it (the file's head) is read as one with it; "equal to the digits written": within one unit in
 /// the p-th significant digit of the larger, p the most significant digits a number cell of the candidate
 /// has (6 for C's %g, 17 for a double written to round trip; at least 4 roundings of a double).

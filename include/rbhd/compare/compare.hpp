@@ -2,12 +2,15 @@
 // compare): events aligned, state errors on the reference's dense output at the candidate's times,
 // penetration, energy, the plastic reset (9) at the candidate's own impacts, and its contact forces.
 //
-// The candidate's contact set at a row (its "mode"): the normals k with a_k(q) ≤ gap_tol and
-// |A_k qd| ≤ vel_tol — or a_k(q) < 0 and A_k qd > 0, pushed back out of a penetration (a soft
-// contact's recovery) — with their tangential rows i when |A_i qd| ≤ vel_tol. Its events are the rows
-// where that set changes; an impact (a normal joins) is dated where the gap reached 0 (linear
-// interpolation between the rows around it), and a bounce (the normal velocity turns from
-// approaching to separating within the band, the set unchanged) is an event from the set to itself.
+// The candidate's contact set at a row (its "mode"): its own mode column where it has one (rbhd simulate
+// --csv writes it); else inferred — the normals k with a_k(q) ≤ gap_tol and |A_k qd| ≤ vel_tol — or
+// a_k(q) < 0 and A_k qd > 0, pushed back out of a penetration (a soft contact's recovery) — with their
+// tangential rows i when |A_i qd| ≤ vel_tol. Its events are the rows where that set (or its j column)
+// changes, dated at a t written twice, else on its rows: an impact (a normal joins) where the gap,
+// extrapolated from the row before on its velocity, reaches 0; a stick where the slip, extrapolated from
+// the two rows before, reaches 0; a liftoff or slip where the velocity extrapolated back from the rows
+// after reaches 0. A bounce (the normal velocity turns from approaching to separating within the band,
+// the set unchanged; with a j column, a row of a new arc in the same mode) is an event from the set to itself.
 #pragma once
 
 #include "rbhd/compare/candidate.hpp"
@@ -23,7 +26,9 @@ namespace rbhd {
 struct CompareOptions {
   std::optional<Mode> mode;  ///< the candidate's first mode; inferred from its first row if absent
   double gap_tol = 1e-6;     ///< a gap within this is touching
-  double vel_tol = 0;        ///< a velocity within this is zero; 0: gap_tol / (median row spacing)
+  /// A velocity within this is zero; 0: max(tol, the candidate's precision) (1 + the largest Σ_i |A_ki qd_i|
+  /// of its rows), independent of its sampling.
+  double vel_tol = 0;
   double tol = 1e-9;         ///< agreement: |dt| ≤ tol (1 + |t|), state errors ≤ tol (1 + scale), resets ≤ tol (1 + |qd⁻|)
 };
 
@@ -89,6 +94,7 @@ struct Comparison {
   Mode start_mode;
   double start_projection = 0;    ///< how far the first state was moved onto start_mode's manifold
   double vel_tol = 0;             ///< the velocity tolerance used
+  bool candidate_modes = false;   ///< the contact sets are the candidate's own mode column (else inferred)
   std::vector<MatchedEvent> events;
   std::vector<CandidateEvent> candidate_events, extra_events;
   StateError error_total, error_before;  ///< over all rows, and up to the first missing or extra event
