@@ -101,24 +101,83 @@ TEST(Compare, ImpactsCloserThanTheRowsAreOneUnresolvedEvent) {
   EXPECT_TRUE(a["reset_violations"].empty()) << a["reset_violations"].dump();
 }
 
-// A stick-to-slip starts slipping from zero velocity: the candidate's rows read it only once the slip
-// exceeds vel_tol. On the cube 0.002 before the next impact, the default vel_tol (gap_tol over the median
-// row spacing, 1.2e-3 here) does not see it — one candidate event for two — and vel_tol 1e-6 does.
+/// The CSV at `path` without its j and mode columns (a candidate whose contact sets compare infers), written
+/// next to it; returns its path.
+std::string without_modes(const std::string& path) {
+  std::ifstream in(path);
+  const auto records = read_csv_records(in, path);
+  const std::string out = path + ".inferred.csv";
+  std::ofstream f(out);
+  for (const auto& r : records) {
+    std::string line;
+    for (std::size_t i = 0; i < r.size(); ++i)
+      if (records.front()[i] != "j" && records.front()[i] != "mode") line += (line.empty() ? "" : ",") + csv_field(r[i]);
+    f << line << "\n";
+  }
+  return out;
+}
+
+// The cube's stick-to-slip 0.002 before its next impact starts slipping from zero velocity. Its own CSV
+// gives the change in its mode column. Without it, the rows read it once the slip exceeds vel_tol: the
+// default (tol (1 + Σ|A_ki qd_i|), 3e-9 here, whatever the spacing) sees it; 1.2e-3 (gap_tol over the median
+// row spacing, the default before) does not — one candidate event for two.
 TEST(Compare, AStickToSlipIsSeenWhenItsSlipExceedsVelTol) {
   Oracle o(load_model(model_path("cube_edge_3d.json")));
   const json req = json::parse(R"({"mode":[],"q":[0,0.5,0,0.7],"qd":[1,0,0.5,0],"until":0.6})");
   const std::string path = own_csv(o, req, "cube_edge_3d");
-  json a = compare_csv(o, path, json{{"vel_tol", 1e-6}});
+  for (const std::string& p : {path, without_modes(path)}) {
+    SCOPED_TRACE(p);
+    json a = compare_csv(o, p);
+    ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+    EXPECT_EQ(a["start"]["contact_sets"], p == path ? "candidate" : "inferred");
+    EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
+    EXPECT_LT(a["tolerances"]["vel_tol"].get<double>(), 1e-8);
+    ASSERT_EQ(a["events"].size(), 5u);
+    EXPECT_EQ(a["events"][1]["cause"], "stick_to_slip");
+    EXPECT_FALSE(a["events"][1]["missing"].get<bool>());
+  }
+  const json a = compare_csv(o, without_modes(path), json{{"vel_tol", 1.2e-3}});
   ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
-  EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
-  ASSERT_EQ(a["events"].size(), 5u);
-  EXPECT_EQ(a["events"][1]["cause"], "stick_to_slip");
-  EXPECT_FALSE(a["events"][1]["missing"].get<bool>());
-  a = compare_csv(o, path);
-  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
-  EXPECT_GT(a["tolerances"]["vel_tol"].get<double>(), 1e-4);
   EXPECT_TRUE(a["events"][1]["missing"].get<bool>()) << a["events"].dump();
   ASSERT_EQ(a["extra_events"].size(), 1u) << a["extra_events"].dump();
+}
+
+// The default vel_tol is the same at any row spacing: the disk's run written every 0.1 and every 1e-3.
+TEST(Compare, TheDefaultVelTolDoesNotDependOnTheRowSpacing) {
+  Oracle o(load_model(model_path("disk.json")));
+  json req = json::parse(R"({"mode":["floor"],"q":[0,0.5,0],"qd":[3,0,0],"until":1})");
+  std::vector<double> tol;
+  for (double h : {0.1, 1e-3}) {
+    req["output_step"] = h;
+    const json a = compare_csv(o, without_modes(own_csv(o, req, "disk_" + std::to_string(h))));
+    ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+    EXPECT_EQ(a["verdict"], "agrees") << h << ": " << a["differences"].dump();
+    tol.push_back(a["tolerances"]["vel_tol"].get<double>());
+  }
+  EXPECT_NEAR(tol[0], tol[1], 1e-3 * tol[1]);
+}
+
+// A mode column that names a constraint the model does not have, or a tangential row without its normal,
+// is an error naming the row.
+TEST(Compare, AModeColumnTheModelDoesNotHaveIsAnErrorNamingTheRow) {
+  Oracle o(load_model(model_path("box.json")));
+  const std::string path = ::testing::TempDir() + "rbhd_compare_bad_mode.csv";
+  const auto error = [&](const std::string& second) {
+    std::ofstream(path) << "t,j,mode,q_x,q_y,q_theta,qd_x,qd_y,qd_theta\n0,0,{},0,1,0,0,0,0\n" << second << "\n";
+    const json a = compare_csv(o, path);
+    EXPECT_FALSE(a["ok"].get<bool>()) << a.dump();
+    return a["error"];
+  };
+  json e = error("0.1,0,\"{BL,XY}\",0,0.95,0,0,-1,0");
+  EXPECT_EQ(e["code"], "unknown_constraint");
+  EXPECT_NE(e["message"].get<std::string>().find("row 2 (line 3), column 'mode'"), std::string::npos) << e;
+  EXPECT_NE(e["message"].get<std::string>().find("'XY'"), std::string::npos) << e;
+  e = error("0.1,0,{BLt},0,0.95,0,0,-1,0");
+  EXPECT_EQ(e["code"], "not_a_mode");
+  EXPECT_NE(e["message"].get<std::string>().find("row 2 (line 3), column 'mode'"), std::string::npos) << e;
+  e = error("0.1,x,{},0,0.95,0,0,-1,0");
+  EXPECT_EQ(e["code"], "not_a_number");
+  EXPECT_NE(e["message"].get<std::string>().find("row 2 (line 3), column 'j'"), std::string::npos) << e;
 }
 
 // The box's modes are written "BL,BLt": the CSV's mode field is quoted (RFC 4180) and reads back.
