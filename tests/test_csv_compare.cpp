@@ -28,7 +28,7 @@ namespace {
 using json = nlohmann::json;
 
 /// Double scenes, at the default tolerance (the reference's): the first 4 of each family, 28 in all
-/// (about 15 s here; 40 of each family under another seed, 280, all agree too, in 2.5 minutes).
+/// (about 15 s here; 40 of each family under another seed, 280, all agree too, in 2 minutes).
 std::vector<Scene> scenes() {
   std::map<std::string, std::vector<Scene>> by_family;
   for (Scene x : generate()) {
