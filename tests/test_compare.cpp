@@ -101,24 +101,83 @@ TEST(Compare, ImpactsCloserThanTheRowsAreOneUnresolvedEvent) {
   EXPECT_TRUE(a["reset_violations"].empty()) << a["reset_violations"].dump();
 }
 
-// A stick-to-slip starts slipping from zero velocity: the candidate's rows read it only once the slip
-// exceeds vel_tol. On the cube 0.002 before the next impact, the default vel_tol (gap_tol over the median
-// row spacing, 1.2e-3 here) does not see it — one candidate event for two — and vel_tol 1e-6 does.
+/// The CSV at `path` without its j and mode columns (a candidate whose contact sets compare infers), written
+/// next to it; returns its path.
+std::string without_modes(const std::string& path) {
+  std::ifstream in(path);
+  const auto records = read_csv_records(in, path);
+  const std::string out = path + ".inferred.csv";
+  std::ofstream f(out);
+  for (const auto& r : records) {
+    std::string line;
+    for (std::size_t i = 0; i < r.size(); ++i)
+      if (records.front()[i] != "j" && records.front()[i] != "mode") line += (line.empty() ? "" : ",") + csv_field(r[i]);
+    f << line << "\n";
+  }
+  return out;
+}
+
+// The cube's stick-to-slip 0.002 before its next impact starts slipping from zero velocity. Its own CSV
+// gives the change in its mode column. Without it, the rows read it once the slip exceeds vel_tol: the
+// default (tol (1 + Σ|A_ki qd_i|), 3e-9 here, whatever the spacing) sees it; 1.2e-3 (gap_tol over the median
+// row spacing, the default before) does not — one candidate event for two.
 TEST(Compare, AStickToSlipIsSeenWhenItsSlipExceedsVelTol) {
   Oracle o(load_model(model_path("cube_edge_3d.json")));
   const json req = json::parse(R"({"mode":[],"q":[0,0.5,0,0.7],"qd":[1,0,0.5,0],"until":0.6})");
   const std::string path = own_csv(o, req, "cube_edge_3d");
-  json a = compare_csv(o, path, json{{"vel_tol", 1e-6}});
+  for (const std::string& p : {path, without_modes(path)}) {
+    SCOPED_TRACE(p);
+    json a = compare_csv(o, p);
+    ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+    EXPECT_EQ(a["start"]["contact_sets"], p == path ? "candidate" : "inferred");
+    EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
+    EXPECT_LT(a["tolerances"]["vel_tol"].get<double>(), 1e-8);
+    ASSERT_EQ(a["events"].size(), 5u);
+    EXPECT_EQ(a["events"][1]["cause"], "stick_to_slip");
+    EXPECT_FALSE(a["events"][1]["missing"].get<bool>());
+  }
+  const json a = compare_csv(o, without_modes(path), json{{"vel_tol", 1.2e-3}});
   ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
-  EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
-  ASSERT_EQ(a["events"].size(), 5u);
-  EXPECT_EQ(a["events"][1]["cause"], "stick_to_slip");
-  EXPECT_FALSE(a["events"][1]["missing"].get<bool>());
-  a = compare_csv(o, path);
-  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
-  EXPECT_GT(a["tolerances"]["vel_tol"].get<double>(), 1e-4);
   EXPECT_TRUE(a["events"][1]["missing"].get<bool>()) << a["events"].dump();
   ASSERT_EQ(a["extra_events"].size(), 1u) << a["extra_events"].dump();
+}
+
+// The default vel_tol is the same at any row spacing: the disk's run written every 0.1 and every 1e-3.
+TEST(Compare, TheDefaultVelTolDoesNotDependOnTheRowSpacing) {
+  Oracle o(load_model(model_path("disk.json")));
+  json req = json::parse(R"({"mode":["floor"],"q":[0,0.5,0],"qd":[3,0,0],"until":1})");
+  std::vector<double> tol;
+  for (double h : {0.1, 1e-3}) {
+    req["output_step"] = h;
+    const json a = compare_csv(o, without_modes(own_csv(o, req, "disk_" + std::to_string(h))));
+    ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+    EXPECT_EQ(a["verdict"], "agrees") << h << ": " << a["differences"].dump();
+    tol.push_back(a["tolerances"]["vel_tol"].get<double>());
+  }
+  EXPECT_NEAR(tol[0], tol[1], 1e-3 * tol[1]);
+}
+
+// A mode column that names a constraint the model does not have, or a tangential row without its normal,
+// is an error naming the row.
+TEST(Compare, AModeColumnTheModelDoesNotHaveIsAnErrorNamingTheRow) {
+  Oracle o(load_model(model_path("box.json")));
+  const std::string path = ::testing::TempDir() + "rbhd_compare_bad_mode.csv";
+  const auto error = [&](const std::string& second) {
+    std::ofstream(path) << "t,j,mode,q_x,q_y,q_theta,qd_x,qd_y,qd_theta\n0,0,{},0,1,0,0,0,0\n" << second << "\n";
+    const json a = compare_csv(o, path);
+    EXPECT_FALSE(a["ok"].get<bool>()) << a.dump();
+    return a["error"];
+  };
+  json e = error("0.1,0,\"{BL,XY}\",0,0.95,0,0,-1,0");
+  EXPECT_EQ(e["code"], "unknown_constraint");
+  EXPECT_NE(e["message"].get<std::string>().find("row 2 (line 3), column 'mode'"), std::string::npos) << e;
+  EXPECT_NE(e["message"].get<std::string>().find("'XY'"), std::string::npos) << e;
+  e = error("0.1,0,{BLt},0,0.95,0,0,-1,0");
+  EXPECT_EQ(e["code"], "not_a_mode");
+  EXPECT_NE(e["message"].get<std::string>().find("row 2 (line 3), column 'mode'"), std::string::npos) << e;
+  e = error("0.1,x,{},0,0.95,0,0,-1,0");
+  EXPECT_EQ(e["code"], "not_a_number");
+  EXPECT_NE(e["message"].get<std::string>().find("row 2 (line 3), column 'j'"), std::string::npos) << e;
 }
 
 // The box's modes are written "BL,BLt": the CSV's mode field is quoted (RFC 4180) and reads back.
@@ -353,6 +412,72 @@ TEST(CompareCsv, TheCandidateInputIsPiecewiseLinearAndTakesTheLaterRowAtAJump) {
   EXPECT_EQ(candidate_input(c, 1)[0], 10);
   EXPECT_EQ(candidate_input(c, 2)[0], 12);
   EXPECT_EQ(candidate_input(c, 5)[0], 14);
+}
+
+/// Rows [t, x, y, ẋ, ẏ] as the ball's candidate CSV, each number to `digits` significant digits.
+std::string ball_csv(const json& rows, const std::string& name, int digits = 17, const std::string& extra_header = "") {
+  const std::string path = ::testing::TempDir() + "rbhd_compare_" + name + ".csv";
+  std::ofstream f(path);
+  f.precision(digits);
+  f << "t,q_x,q_y,qd_x,qd_y" << extra_header << "\n";
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      f << (i ? "," : "");
+      if (r[i].is_string()) f << r[i].get<std::string>();
+      else f << r[i].get<double>();
+    }
+    f << "\n";
+  }
+  return path;
+}
+
+// A sampler's duplicate (issue 24): a row that repeats the one before it — the same t and state to the
+// digits written, the same j where there is a j column — is read as one row, not as an event at its t
+// (which dated the impact at t = 0 when the first row was written twice); two rows at one t with another
+// velocity, or another j, stay two: an event.
+TEST(CompareCsv, ARepeatedRowIsReadAsOneRowNotAsAnEvent) {
+  const ModelSpec spec = load_model(model_path("ball.json"));
+  const json drop = drop_rows(0.01, 1, [](double) { return std::pair{0.0, 0.0}; });
+  json doubled = json::array();
+  for (std::size_t i = 0; i < drop.size(); ++i) {
+    doubled.push_back(drop[i]);
+    if (i == 0 || i == 30) doubled.push_back(drop[i]);  // the start and a row in flight, written twice
+  }
+  const std::string path = ball_csv(doubled, "repeated");
+  const CandidateTrajectory c = read_candidate_csv(spec, path);
+  ASSERT_EQ(c.size(), drop.size());  // the impact's two rows (another velocity) stay two
+  EXPECT_EQ(c.where[1], "row 3 (line 4)");  // row 2 repeats row 1
+  std::size_t jumps = 0;
+  for (std::size_t i = 1; i < c.size(); ++i) jumps += c.t[i] == c.t[i - 1];
+  EXPECT_EQ(jumps, 1u);
+  Oracle o(load_model(model_path("ball.json")));
+  const json a = compare_csv(o, path);
+  ASSERT_TRUE(a["ok"].get<bool>()) << a.dump();
+  EXPECT_EQ(a["verdict"], "agrees") << a["differences"].dump();
+  ASSERT_EQ(a["events"].size(), 1u);
+  EXPECT_NEAR(a["events"][0]["t_candidate"].get<double>(), T, 1e-12);
+
+  // To the candidate's own precision, 6 significant digits here: within a unit in the 6th digit a repeat, one
+  // row; two units off, or a velocity where there was none, two rows.
+  const std::string head = "0,0,1,0,0\n", tail = "0.1,0,0.950951,0,-0.981234\n";
+  for (const auto& [repeat, rows] : {std::pair{"0,0,0.999999,0,0\n", 2u}, std::pair{"0,0,1,0,-0\n", 2u},
+                                     std::pair{"0,0,0.99998,0,0\n", 3u}, std::pair{"0,0,1,0,-1e-06\n", 3u}}) {
+    const std::string file = ::testing::TempDir() + "rbhd_compare_digits.csv";
+    std::ofstream(file) << "t,q_x,q_y,qd_x,qd_y\n" << head << repeat << tail;
+    EXPECT_EQ(read_candidate_csv(spec, file).size(), rows) << repeat;
+  }
+  // With a j column, the same state at one t under two j is an event's two rows (a non-impulsive one); under one j, a repeat.
+  for (const auto& [j, rows] : {std::pair{"0", 2u}, std::pair{"1", 3u}}) {
+    const std::string file = ::testing::TempDir() + "rbhd_compare_j.csv";
+    std::ofstream(file) << "t,j,q_x,q_y,qd_x,qd_y\n0,0,0,1,0,0\n0," << j << ",0,1,0,0\n0.1,1,0,0.95095,0,-0.981\n";
+    EXPECT_EQ(read_candidate_csv(spec, file).size(), rows) << j;
+  }
+  // Two rows that are one leave one: not a trajectory.
+  const std::string file = ::testing::TempDir() + "rbhd_compare_one.csv";
+  std::ofstream(file) << "t,q_x,q_y,qd_x,qd_y\n0,0,1,0,0\n0,0,1,0,0\n";
+  const json e = compare_csv(o, file);
+  EXPECT_EQ(e["error"]["code"], "dimension_mismatch") << e.dump();
+  EXPECT_NE(e["error"]["message"].get<std::string>().find("it has 1 once the 1 that repeat"), std::string::npos) << e.dump();
 }
 
 TEST(CompareCsv, Rfc4180QuotedFieldsHoldCommasQuotesAndLineBreaks) {
