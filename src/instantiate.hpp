@@ -19,7 +19,7 @@
   template void add_admissibility_rows<S>(LinearSystem<S>&, const Snapshot<S>&,                     \
                                           const std::vector<std::size_t>&, const Affine<S>&, const S&); \
   template void add_separation_rows<S>(LinearSystem<S>&, const Snapshot<S>&, Mode, Mode,            \
-                                       const Slip&, const Affine<S>&, const Vec<S>&, const Vec<S>&, bool); \
+                                       const Slip&, const Affine<S>&, const Vec<S>&, const Vec<S>&, bool, const Mat<S>&); \
   template Vec<S> admissibility<S>(const Snapshot<S>&, const std::vector<std::size_t>&, const Vec<S>&); \
   template std::pair<Vec<S>, bool> admissible_witness<S>(const Snapshot<S>&, const ContactSystem<S>&); \
   template DomainReport<S> domain<S>(const Snapshot<S>&, Mode);                                     \

@@ -56,7 +56,7 @@ RC_GTEST_PROP(Fuzz, ModelParserOnlyThrowsCodedErrors, ()) {
       RC_ASSERT(std::string(e.what()).rfind("fuzz.json: malformed JSON", 0) == 0);
     } else {
       static const std::set<std::string> model_codes = {"parse_error", "model_invalid", "unknown_name", "not_a_number",
-                                                        "dimension_mismatch", "not_exact"};
+                                                        "dimension_mismatch", "not_exact", "unknown_constraint"};
       RC_ASSERT(model_codes.count(e.code()) == 1u);
       RC_ASSERT(std::string(e.what()).find("fuzz.json") != std::string::npos);
     }

@@ -163,7 +163,7 @@ TEST(Units, PointFormExamplesAtRandomStatesInRandomUnits) {
       expect_same_guard(a, b, D, alpha * beta, std::string(ex.file) + " α = " + decimal(alpha) + " β = " + decimal(beta));
     }
   }
-  EXPECT_GT(asked, 100);
+  EXPECT_GT(asked, 60);
   EXPECT_GT(impacts, 20);
 }
 

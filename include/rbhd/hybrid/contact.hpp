@@ -53,6 +53,7 @@ template <class S> struct ContactSystem {
   AffineSolution<S> force;        ///< the solution set of A_J W x = target − A_J base
   bool motion_unique = true;      ///< W · ker = 0 (always for frictionless or sticking modes)
   S force_scale = S(0);           ///< size of the terms forming the force (Tolerance scale)
+  Mat<S> W_terms;                 ///< |M⁻¹||B_J|: the size of the terms of W, entry by entry
   Vec<S> motion_terms;            ///< per coordinate, the size of the terms forming the motion (a
                                   ///< vector: coordinates have units of their own, docs/conventions.md §8)
 
@@ -60,6 +61,16 @@ template <class S> struct ContactSystem {
   /// The force and the motion as affine maps of nullspace coordinates z (x = x₀ + N z).
   Affine<S> force_map() const { return {force.nullspace, force.particular}; }
   Affine<S> motion_map() const { return {W * force.nullspace, motion(force.particular)}; }
+  /// The size of the terms of motion_map().L, entry by entry: |M⁻¹||B_J||N|.
+  Mat<S> motion_map_terms() const { return W_terms * detail_abs(force.nullspace); }
+
+ private:
+  static Mat<S> detail_abs(const Mat<S>& m) {
+    Mat<S> a(m.rows(), m.cols());
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      for (Eigen::Index j = 0; j < m.cols(); ++j) a(i, j) = abs_value(S(m(i, j)));
+    return a;
+  }
 };
 
 /// Builds the contact system of (J, slip) at a snapshot. `slip` must give every sliding row.
@@ -145,7 +156,8 @@ template <class S> S separation_scale(const Snapshot<S>& x, Eigen::Index k, cons
 /// With strict = false the rows are ≥ 0 (the closure, to see whether a rejection hinged on a zero).
 template <class S>
 void add_separation_rows(LinearSystem<S>& lp, const Snapshot<S>& x, Mode scope, Mode J, const Slip& slip,
-                         const Affine<S>& Mo, const Vec<S>& d, const Vec<S>& motion_terms, bool strict = true);
+                         const Affine<S>& Mo, const Vec<S>& d, const Vec<S>& motion_terms, bool strict = true,
+                         const Mat<S>& L_terms = Mat<S>());
 
 /// U(x) for the rows of J: x_k for normals, μ_i x_{α(i)} − |x_i| for tangentials (docs/conventions.md §2).
 template <class S> Vec<S> admissibility(const Snapshot<S>& x, const std::vector<std::size_t>& rows, const Vec<S>& force);

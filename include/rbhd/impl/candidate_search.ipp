@@ -81,6 +81,7 @@ LinearSystem<S> partial_system(const Snapshot<S>& x, Mode scope, const std::vect
     }
   }
   LinearSystem<S> lp(ny + nv);
+  if (x.floor.q != S(0) || x.floor.qd != S(0)) lp.keep_scale();  // inside an execution (lp.hpp)
   for (Eigen::Index v = 0; v < nv; ++v) {
     const std::size_t r = var[static_cast<std::size_t>(v)];
     Vec<S> e = Vec<S>::Zero(ny + nv);

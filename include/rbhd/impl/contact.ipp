@@ -28,7 +28,8 @@ void solve_forces(ContactSystem<S>& s, const Mat<S>& AJ, const Vec<S>& base_term
   const S w = max_abs<S>(AW);
   s.force_scale = std::max<S>(s.force.consistent ? max_abs<S>(Mat<S>(s.force.particular)) : S(0),
                               w == S(0) ? rhs_terms : S(rhs_terms / w));
-  const Mat<S> W_terms = abs_Minv * abs_values(s.B);
+  s.W_terms = abs_Minv * abs_values(s.B);
+  const Mat<S>& W_terms = s.W_terms;
   s.motion_terms = base_terms + W_terms * Vec<S>::Constant(s.B.cols(), s.force_scale);
   s.motion_unique = true;
   if (s.force.consistent && s.force.nullspace.cols() > 0) {  // each entry of W N against its own terms
@@ -82,9 +83,13 @@ void add_admissibility_rows(LinearSystem<S>& lp, const Snapshot<S>& x, const std
 
 template <class S>
 void add_separation_rows(LinearSystem<S>& lp, const Snapshot<S>& x, Mode scope, Mode J, const Slip& slip,
-                         const Affine<S>& Mo, const Vec<S>& d, const Vec<S>& motion_terms, bool strict) {
+                         const Affine<S>& Mo, const Vec<S>& d, const Vec<S>& motion_terms, bool strict,
+                         const Mat<S>& L_terms) {
   for_each_separating_row(x, scope, J, slip, [&](Eigen::Index k, const S& sign) {
-    const Vec<S> a = sign * (x.A.row(k) * Mo.L).transpose();
+    Vec<S> a = sign * (x.A.row(k) * Mo.L).transpose();
+    if (L_terms.size())  // a coefficient that cancels to rounding is a zero (docs/conventions.md §8)
+      for (Eigen::Index j = 0; j < a.size(); ++j)
+        if (Tolerance<S>::is_zero(a[j], S(dot_scale<S>(x.A.row(k).transpose(), L_terms.col(j))))) a[j] = S(0);
     const S c = sign * (x.A.row(k).dot(Mo.c) + d[k]), scale = separation_scale(x, k, motion_terms, d[k]);
     if (strict) lp.greater(a, c, scale);
     else lp.at_least(a, c, scale);

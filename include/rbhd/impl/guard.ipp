@@ -22,6 +22,9 @@ template <class S> Slip slip_outside(const Snapshot<S>& x, Mode J, Mode scope) {
 }  // namespace detail
 
 namespace detail {
+/// A snapshot inside an execution: its zero tests have the run's floors (Snapshot::floor).
+template <class S> bool in_execution(const Snapshot<S>& x) { return x.floor.q != S(0) || x.floor.qd != S(0); }
+
 /// The outlet (8) at a state already known to be in D_I, with whether its trends were decided.
 struct Outlet {
   bool outlet = false;
@@ -61,9 +64,11 @@ std::optional<Candidate<S>> decide_candidate(const Snapshot<S>& x, GuardResult<S
   const ContactSystem<S> sys = contact_system(x, J, slip, g.kind);
   if (!sys.force.consistent) return std::nullopt;  // no solution of its equations: not admissible
   LinearSystem<S> lp(sys.force.nullspace.cols());
+  if (in_execution(x)) lp.keep_scale();
   const Affine<S> F = sys.force_map(), Mo = sys.motion_map();
   add_admissibility_rows(lp, x, sys.rows, F, sys.force_scale);
-  add_separation_rows(lp, x, g.scope, J, slip, Mo, d, sys.motion_terms);
+  const Mat<S> L_terms = sys.motion_map_terms();
+  add_separation_rows(lp, x, g.scope, J, slip, Mo, d, sys.motion_terms, true, L_terms);
   const auto w = lp.solve();
   const Vec<S> y = w ? w->x : Vec<S>(Vec<S>::Zero(F.L.cols()));
   // Order 0 decides unless a deciding quantity is zero now (impacts have no trends: eq. 5's
@@ -74,8 +79,9 @@ std::optional<Candidate<S>> decide_candidate(const Snapshot<S>& x, GuardResult<S
       tie = zero_at_order_0(x, lp.relative_margin(y));
     } else {
       LinearSystem<S> relaxed(sys.force.nullspace.cols());
+      if (in_execution(x)) relaxed.keep_scale();
       add_admissibility_rows(relaxed, x, sys.rows, F, sys.force_scale);
-      add_separation_rows(relaxed, x, g.scope, J, slip, Mo, d, sys.motion_terms, false);
+      add_separation_rows(relaxed, x, g.scope, J, slip, Mo, d, sys.motion_terms, false, L_terms);
       tie = relaxed.solve().has_value();
     }
   }
@@ -153,6 +159,7 @@ template <class S> Outlet outlet_at(const Snapshot<S>& x, Mode I, int max_trend_
     const ContactSystem<S> sys = contact_system(x, I, slip, Case::non_impulsive);
     if (continues || !sys.force.consistent) return;
     LinearSystem<S> lp(sys.force.nullspace.cols());
+    if (in_execution(x)) lp.keep_scale();
     const Affine<S> Mo = sys.motion_map();
     add_admissibility_rows(lp, x, sys.rows, sys.force_map(), sys.force_scale);
     for (auto k : resting.indices()) {

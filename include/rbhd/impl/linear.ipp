@@ -62,10 +62,15 @@ template <class S> AffineSolution<S> solve_affine(const Mat<S>& A, const Vec<S>&
   AffineSolution<S> r;
   r.rank = row;
   r.consistent = true;
-  for (Eigen::Index i = row; i < m; ++i)
-    if (!Tolerance<S>::is_zero(T(i, n), rhs_terms[i])) r.consistent = false;
   r.particular = Vec<S>::Zero(n);
   for (Eigen::Index k = 0; k < row; ++k) r.particular[pivot_col[k]] = T(k, n);
+  // A row left without a pivot is consistent iff its right-hand side is zero against the terms that
+  // formed it and against what its entries, zero only to the tolerance of their columns, could carry
+  // at the solution: Σ_j col_scale_j |x₀_j| (in b's units too).
+  S carried(0);
+  for (Eigen::Index j = 0; j < n; ++j) carried += col_scale[j] * abs_value(S(r.particular[j]));
+  for (Eigen::Index i = row; i < m; ++i)
+    if (!Tolerance<S>::is_zero(T(i, n), S(rhs_terms[i] + carried))) r.consistent = false;
   r.nullspace = Mat<S>::Zero(n, n - row);
   Eigen::Index f = 0;
   std::size_t next_pivot = 0;

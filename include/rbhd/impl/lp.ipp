@@ -137,6 +137,8 @@ template <class S> std::optional<S> LinearSystem<S>::relative_margin(const Vec<S
 template <class S> std::optional<Feasible<S>> LinearSystem<S>::solve() const {
   if constexpr (ScalarTraits<S>::is_exact) {
     return solve_tableau();
+  } else if (!equilibrate_) {
+    return solve_tableau();
   } else {
     // Equilibration (docs/conventions.md §8): each row divided by the size of the terms that formed it
     // (the larger of its `scale` and |c|), then each variable by its column's largest entry among

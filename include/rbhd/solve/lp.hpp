@@ -56,6 +56,11 @@ template <class S> class LinearSystem {
     return r;
   }
   std::size_t size() const { return rows_.size(); }
+  /// Solve with one tolerance relative to the largest entry of all rows instead of equilibrating them.
+  /// Executions ask for it (their states carry the integration's error, far above ε, which the
+  /// equilibrated tableau reads as real at ties: SimulateLookAhead.*, SimulateStart.*); the units
+  /// invariance of docs/conventions.md §8 is then not guaranteed inside an execution.
+  void keep_scale() { equilibrate_ = false; }
   /// Why the system has no solution (Motzkin's transposition theorem, proofs/exact_lp.md): multipliers
   /// y, one per row in the order added, y ≥ 0 on the inequality rows, with Σ y_i a_i = 0 and either
   /// Σ y_i c_i = −1, or Σ y_i c_i ≤ 0 with Σ y_i = 1 over the strict rows. Then Σ y_i (a_i·x + c_i) is
@@ -77,6 +82,7 @@ template <class S> class LinearSystem {
   std::optional<Feasible<S>> solve_tableau() const;  ///< the simplex method on the rows as they are
   Eigen::Index n_;
   std::vector<Entry> rows_;
+  bool equilibrate_ = true;
 };
 
 }  // namespace rbhd
