@@ -73,9 +73,6 @@ void same_up_to(const Vec<double>& a, const Vec<Q>& b, const Vec<Q>& factor, con
   }
 }
 
-Vec<Q> abs_of(const Vec<Q>& v) { return v.cwiseAbs(); }
-Mat<Q> abs_of(const Mat<Q>& m) { return m.cwiseAbs(); }
-
 /// Masses × 10^±mass, lengths × 10^±length (by default the issue's range, 10^±15 and 10^±9).
 void same_in_units(const RandomSystem& s, int mass = 15, int length = 9) {
   const Units u = *units(s.m().n(), mass, length);
@@ -104,12 +101,12 @@ void same_in_units(const RandomSystem& s, int mass = 15, int length = 9) {
     RC_ASSERT(a.force_unique == b.force_unique);
     // The terms of a force: the largest of the candidate's forces (rows of one contact share a unit),
     // and the size of f and M qd⁻ (the generators' rows A are of size 1).
-    Q largest = abs_of(exact.f).maxCoeff() + abs_of(Vec<Q>(exact.M * exact.qd)).maxCoeff();
-    if (b.force.size()) largest += abs_of(b.force).maxCoeff();
+    Q largest = detail::abs_values(exact.f).maxCoeff() + detail::abs_values(Vec<Q>(exact.M * exact.qd)).maxCoeff();
+    if (b.force.size()) largest += detail::abs_values(b.force).maxCoeff();
     // The terms of the motion, in the original units: |qd⁻| (an impact) or |M⁻¹||f|, and |M⁻¹||Aᵀ|
     // times the largest force (a witness of a set of forces may use any row).
-    const Vec<Q> force_terms = abs_of(exact.Minv) * (abs_of(Mat<Q>(exact.A.transpose())) * Vec<Q>::Constant(exact.A.rows(), largest));
-    const Vec<Q> base_terms = e.kind == Case::impulsive ? abs_of(exact.qd) : Vec<Q>(abs_of(exact.Minv) * abs_of(exact.f));
+    const Vec<Q> force_terms = detail::abs_values(exact.Minv) * (detail::abs_values(Mat<Q>(exact.A.transpose())) * Vec<Q>::Constant(exact.A.rows(), largest));
+    const Vec<Q> base_terms = e.kind == Case::impulsive ? detail::abs_values(exact.qd) : Vec<Q>(detail::abs_values(exact.Minv) * detail::abs_values(exact.f));
     if (b.motion_unique) same_up_to(a.motion, b.motion, u.D, Vec<Q>(base_terms + force_terms));
     if (b.force_unique)
       same_up_to(a.force, b.force, Vec<Q>(Vec<Q>::Constant(b.force.size(), force_unit)), Vec<Q>(Vec<Q>::Constant(b.force.size(), largest)));
@@ -119,31 +116,23 @@ void same_in_units(const RandomSystem& s, int mass = 15, int length = 9) {
   RC_CLASSIFY(u.alpha > Q(1000) || u.alpha < Q(1) / Q(1000), "|log α| > 3");
 }
 
-RC_GTEST_PROP(Units, FrictionlessGuardInAnyUnits, ()) {
-  same_in_units(*random_system(2));
-}
-RC_GTEST_PROP(Units, FrictionlessImpactInAnyUnits, ()) {
-  const auto s = *with_velocity(random_system(2), Velocity::impact);
+/// An impact of `g`'s systems, asked in any units.
+void impact_in_units(rc::Gen<RandomSystem> g) {
+  const auto s = *with_velocity(std::move(g), Velocity::impact);
   RC_PRE(s.has_value());
   RC_LOG() << *s;
   same_in_units(*s);
 }
-RC_GTEST_PROP(Units, PlanarFrictionGuardInAnyUnits, ()) {
-  same_in_units(*random_friction_system(2));
-}
+
+RC_GTEST_PROP(Units, FrictionlessGuardInAnyUnits, ()) { same_in_units(*random_system(2)); }
+RC_GTEST_PROP(Units, FrictionlessImpactInAnyUnits, ()) { impact_in_units(random_system(2)); }
+RC_GTEST_PROP(Units, PlanarFrictionGuardInAnyUnits, ()) { same_in_units(*random_friction_system(2)); }
 // Not yet true (issue 24's note): frictional impacts at masses × 1e-10, lengths × 1e-2 give no
 // admissible mode in double where rational has one; spatial friction at masses × 1e-10, lengths
 // × 1e-6 calls a unique motion not unique (the nullspace of A_J W carries rounding that its own
 // entries set the tolerance of). Run with --gtest_also_run_disabled_tests.
-RC_GTEST_PROP(Units, DISABLED_PlanarFrictionImpactInAnyUnits, ()) {
-  const auto s = *with_velocity(random_friction_system(2), Velocity::impact);
-  RC_PRE(s.has_value());
-  RC_LOG() << *s;
-  same_in_units(*s);
-}
-RC_GTEST_PROP(Units, DISABLED_SpatialFrictionGuardInAnyUnits, ()) {
-  same_in_units(*random_spatial_friction_system());
-}
+RC_GTEST_PROP(Units, DISABLED_PlanarFrictionImpactInAnyUnits, ()) { impact_in_units(random_friction_system(2)); }
+RC_GTEST_PROP(Units, DISABLED_SpatialFrictionGuardInAnyUnits, ()) { same_in_units(*random_spatial_friction_system()); }
 
 }  // namespace
 }  // namespace rbhd::testing

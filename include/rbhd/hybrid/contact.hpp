@@ -61,16 +61,7 @@ template <class S> struct ContactSystem {
   /// The force and the motion as affine maps of nullspace coordinates z (x = x₀ + N z).
   Affine<S> force_map() const { return {force.nullspace, force.particular}; }
   Affine<S> motion_map() const { return {W * force.nullspace, motion(force.particular)}; }
-  /// The size of the terms of motion_map().L, entry by entry: |M⁻¹||B_J||N|.
-  Mat<S> motion_map_terms() const { return W_terms * detail_abs(force.nullspace); }
 
- private:
-  static Mat<S> detail_abs(const Mat<S>& m) {
-    Mat<S> a(m.rows(), m.cols());
-    for (Eigen::Index i = 0; i < m.rows(); ++i)
-      for (Eigen::Index j = 0; j < m.cols(); ++j) a(i, j) = abs_value(S(m(i, j)));
-    return a;
-  }
 };
 
 /// Builds the contact system of (J, slip) at a snapshot. `slip` must give every sliding row.

@@ -67,7 +67,7 @@ std::optional<Candidate<S>> decide_candidate(const Snapshot<S>& x, GuardResult<S
   if (in_execution(x)) lp.keep_scale();
   const Affine<S> F = sys.force_map(), Mo = sys.motion_map();
   add_admissibility_rows(lp, x, sys.rows, F, sys.force_scale);
-  const Mat<S> L_terms = sys.motion_map_terms();
+  const Mat<S> L_terms = sys.W_terms * abs_values(sys.force.nullspace);  // the terms of Mo.L = W N
   add_separation_rows(lp, x, g.scope, J, slip, Mo, d, sys.motion_terms, true, L_terms);
   const auto w = lp.solve();
   const Vec<S> y = w ? w->x : Vec<S>(Vec<S>::Zero(F.L.cols()));
