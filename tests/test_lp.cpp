@@ -2,6 +2,7 @@
 #include "testing.hpp"
 
 #include <random>
+#include <sstream>
 
 namespace rbhd::testing {
 namespace {
@@ -110,6 +111,58 @@ template <class S> ::testing::AssertionResult certifies(const std::vector<Row>& 
   if (!same<S>(ya, Vec<S>(Vec<S>::Zero(n)))) return ::testing::AssertionFailure() << "Σ y a ≠ 0";
   if (!(yc < S(0) || (!(yc > S(0)) && strict > S(0)))) return ::testing::AssertionFailure() << "no contradiction";
   return ::testing::AssertionSuccess();
+}
+
+/// The partial system of a frictional impact (a point on two parallel walls and a third, μ = 1/2 and
+/// 0), equilibrated: two homogeneous rows an ulp apart and a friction row with an entry 8e-4. Pivoting
+/// on that entry raises the tableau's entries to 1250, and the rounding it spreads (2.3e-13, just
+/// above the rows' own tolerance) once read as an infeasible phase 1 (the guard then had no
+/// admissible mode, Units.PlanarFrictionImpactInAnyUnits). x = (0, 1, 0, 0, 0) meets every row.
+TEST(LinearSystem, GrowthIsNotInfeasibility) {
+  for (bool equilibrate : {false, true}) {
+    LinearSystem<double> lp(5);
+    const auto row = [&](std::initializer_list<double> a, double c) { lp.at_least(Vec<double>(Eigen::Map<const Vec<double>>(a.begin(), 5)), c); };
+    row({1, 0, 0, 0, 0}, 0), row({0, 1, 0, 0, 0}, 0), row({0, 0, 1, 0, 0}, 0);
+    row({0, 1, 0, -0x1.a36e2eb1c432dp-11, 0}, 0), row({0, 1, 0, 0x1.a36e2eb1c432dp-11, 0}, 0);
+    row({0, 0, 0, 0, -1}, 0), row({0, 0, 0, 0, 1}, 0);
+    row({1, 0, 1, 1, 0}, 0), row({0, 1, 0, 0, -1}, -1), row({0x1.ffffffffffffep-1, 0, 1, 1, 0}, 0);
+    if (!equilibrate) lp.keep_scale();
+    EXPECT_TRUE(lp.solve().has_value()) << "equilibrated: " << equilibrate;
+  }
+}
+
+/// Seeded random systems with a known solution x0 (rows through x0 or beside it, each with the scale of
+/// its terms; entries of
+/// magnitudes 10^[−4, 0], near-copies of rows an ulp apart): every one is feasible in double.
+TEST(LinearSystem, RandomFeasibleSystemsAreFeasible) {
+  std::mt19937 rng(20261222);
+  std::uniform_int_distribution<int> size(1, 6), coin(0, 3), exponent(-4, 0), digit(-9, 9);
+  const auto entry = [&] { return coin(rng) == 0 ? 0.0 : digit(rng) * std::pow(10.0, exponent(rng)); };
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::Index n = size(rng);
+    Vec<double> x0(n);
+    for (Eigen::Index j = 0; j < n; ++j) x0[j] = entry();
+    LinearSystem<double> lp(n);
+    std::vector<Vec<double>> rows;
+    std::ostringstream system;
+    for (int r = 0, m = size(rng) + size(rng); r < m; ++r) {
+      Vec<double> a(n);
+      for (Eigen::Index j = 0; j < n; ++j) a[j] = entry();
+      if (!rows.empty() && coin(rng) == 0) {  // a near-copy of an earlier row
+        a = rows[static_cast<std::size_t>(rng() % rows.size())];
+        Eigen::Index j = 0;
+        while (j + 1 < n && a[j] == 0.0) ++j;
+        a[j] *= 1.0 + std::ldexp(1.0, -52);  // an ulp from the copy (a zero entry stays zero)
+      }
+      rows.push_back(a);
+      const double slack = coin(rng) == 0 ? 0.0 : std::abs(entry());
+      // a·x0 + c = slack ≥ 0, up to the rounding of c; its scale the size of the terms that formed c,
+      // as every caller passes it (the LP reads a residual against it).
+      lp.at_least(a, slack - a.dot(x0), a.cwiseAbs().dot(x0.cwiseAbs()) + slack);
+      system << "  " << std::hexfloat << a.transpose() << " | " << slack - a.dot(x0) << "\n";
+    }
+    EXPECT_TRUE(lp.solve().has_value()) << "trial " << trial << ", x0 = " << std::hexfloat << x0.transpose() << ", rows:\n" << system.str();
+  }
 }
 
 TYPED_TEST(LP, FarkasCertificates) {

@@ -86,8 +86,16 @@ template <class S> class Tableau {
     }
   }
 
+  /// A pivot on (r, c). Its entries are formed from terms as large as the tableau's largest entry,
+  /// which a small pivot can raise far above the rows' own size: `scale_` follows that size, so that
+  /// the rounding a pivot spreads is read as zero, not as a reduced cost or an infeasibility
+  /// (docs/conventions.md §7; LinearSystem.GrowthIsNotInfeasibility).
   void pivot(Eigen::Index r, Eigen::Index c) {
     T_.row(r) /= T_(r, c);
+    if constexpr (!ScalarTraits<S>::is_exact) {  // the terms f·T(r, j) of the rows updated below, and the row itself
+      const S row = max_abs<S>(Mat<S>(T_.row(r))), column = max_abs<S>(Mat<S>(T_.col(c)));
+      scale_ = std::max<S>(scale_, std::max<S>(row, S(row * column)));
+    }
     for (Eigen::Index i = 0; i <= rows(); ++i)
       if (i != r && T_(i, c) != S(0)) {
         const S f = T_(i, c);
@@ -232,12 +240,12 @@ template <class S> std::optional<Feasible<S>> LinearSystem<S>::solve_tableau() c
   for (Eigen::Index j = real_cols; j < nc; ++j) cost[j] = S(1);
   tab.set_objective(cost);
   RBHD_DEMAND(tab.optimise(nc));
-  if (!Tolerance<S>::is_zero(tab.objective_value(), scale)) return std::nullopt;
+  if (!Tolerance<S>::is_zero(tab.objective_value(), tab.scale())) return std::nullopt;
   // Drive artificials out of the basis where a real column can replace them.
   for (Eigen::Index i = 0; i < tab.rows(); ++i) {
     if (tab.basic(i) < real_cols) continue;
     for (Eigen::Index j = 0; j < real_cols; ++j)
-      if (!Tolerance<S>::is_zero(tab.at(i, j), scale)) {
+      if (!Tolerance<S>::is_zero(tab.at(i, j), tab.scale())) {
         tab.pivot(i, j);
         break;
       }
@@ -251,7 +259,7 @@ template <class S> std::optional<Feasible<S>> LinearSystem<S>::solve_tableau() c
   }
   const Vec<S> y = tab.solution();
   Feasible<S> f{y.head(n_) - y.segment(n_, n_), strict ? S(y[t_col]) : S(1)};
-  if (strict && !(f.slack > Tolerance<S>::absolute(scale))) return std::nullopt;
+  if (strict && !(f.slack > Tolerance<S>::absolute(tab.scale()))) return std::nullopt;
   if constexpr (ScalarTraits<S>::is_exact) {  // the witness meets every row exactly
     for (const auto& r : rows_) {
       const S v = r.a.dot(f.x) + r.c;
