@@ -1,5 +1,5 @@
 // A realistic mix of guard requests on examples/models/chapter.json, as JSON lines, for measuring
-// `rbhd query` (README, Throughput; issue 13 §4). Seeded and portable: std::mt19937_64 is specified
+// `rbhd query` (docs/performance.md §1; issue 13 §4). Seeded and portable: std::mt19937_64 is specified
 // by the standard and its outputs are mapped to doubles by hand, so a seed gives the same file on
 // every platform.
 //

@@ -1,4 +1,4 @@
-// Guard time against the number of touching rows (README, "Guards that scale"; issue 15 §4).
+// Guard time against the number of touching rows (docs/performance.md §3–§4; issue 15 §4).
 //
 //   ./build/rbhd_guard_scale [--scalar double|rational|both] [--budget SECONDS] [--enumeration]
 //                            [--achievable | --only-achievable]

@@ -200,7 +200,7 @@ rbhd_cli_test(guard_explain_double "guard ${chapter} --mode 1 --q 0,1 --qd -1,0 
 # The fuzz properties of the readers under AddressSanitizer + UndefinedBehaviorSanitizer in every
 # build (issue "Model files…", §4): the model parser, the expression parser and the JSON-lines oracle
 # are compiled instrumented into this executable (the linker then takes no copy of them from the
-# archives); the component and simulate instantiations come from the plain librbhd and librbhd_io (instrumenting them too is the full sanitizer build, README). Bounded: 2000 cases each.
+# archives); the component and simulate instantiations come from the plain librbhd and librbhd_io (instrumenting them too is the full sanitizer build, docs/architecture.md §5). Bounded: 2000 cases each.
 if(NOT RBHD_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(oracle_sources oracle/oracle.cpp oracle/codec_read.cpp oracle/codec_write.cpp oracle/op_modes.cpp oracle/op_state.cpp
     oracle/op_simulate.cpp model_check.cpp)

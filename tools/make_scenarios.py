@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Generates the reference scenario suite, scenarios/NAME.json (README "Reference scenarios").
+"""Generates the reference scenario suite, scenarios/NAME.json (docs/peers.md §3, "The reference scenarios").
 
     python3 tools/make_scenarios.py ./build/rbhd [NAME...]
-    python3 tools/make_scenarios.py --table        # the README table, from scenarios/*.json
+    python3 tools/make_scenarios.py --table        # the table of docs/peers.md §3, from scenarios/*.json
 
 Each scenario is an execution of a model of examples/models from an initial mode and state under a
 constant input, to a horizon. Its reference answer is rbhd's execution in mp100 (cpp_bin_float_100)
@@ -228,7 +228,7 @@ def get(r, path):
 
 
 def table():
-    """The README table of the suite, from the stored scenario files."""
+    """The table of the suite in docs/peers.md §3, from the stored scenario files."""
     print("| scenario | model | answer | events | reference | cross-check | what makes it hard |")
     print("|---|---|---|---|---|---|---|")
     for s in S:

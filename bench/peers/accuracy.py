@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""The README table "accuracy against time": scenarios of the reference suite run in Siconos (rbhd_siconos)
-and MuJoCo (rbhd_mujoco) at several settings and in rbhd (double), each compared with `rbhd compare`.
+"""The table "accuracy against time" of docs/peers.md §4: scenarios of the reference suite run in
+Siconos (rbhd_siconos) and MuJoCo (rbhd_mujoco) at several settings and in rbhd (double), each
+compared with `rbhd compare`.
 
     python3 bench/peers/accuracy.py ./build [SCENARIO...]
 

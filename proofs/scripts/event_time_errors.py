@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Relative event-time errors of `rbhd simulate` in double at the default tolerance, on the scenes of the
-README's table "Event times at the default tolerance" (proofs/simulate_method.md (h)).
+table of docs/accuracy.md §2, "Event times at the default tolerance" (proofs/simulate_method.md (h)).
 
 References: the 60-digit ones of the tests (tests/test_simulate_models.cpp, from rocking_quadrature.py,
 pendulum_wall_closed_form.py, bar_quadrature.py); the chapter's §A exactly (1/√5, 1, 11/10, 161/10); the

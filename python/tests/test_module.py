@@ -140,9 +140,10 @@ def test_one_model_shared_by_threads(chapter):
 
 
 def test_ill_conditioned_roots_are_asked_again_in_mp50(chapter):
-    """A grazing approach whose gap falls at 1.4e-4 at the root (README "Event times", proofs/simulate_method.md
-    (j)): by default the root is asked again of the model in mp50 and is the double nearest the exact root
-    t₋ = (v − √(v² − 10))/10 of the double start; with refine=False it is the dense output's (2.1e-12 off)."""
+    """A grazing approach whose gap falls at 1.4e-4 at the root (docs/accuracy.md §2,
+    proofs/simulate_method.md (j)): by default the root is asked again of the model in mp50 and is the
+    double nearest the exact root t₋ = (v − √(v² − 10))/10 of the double start; with refine=False it is
+    the dense output's (2.1e-12 off)."""
     import decimal
     import math
     vy = math.sqrt(20 * (0.5 + 1e-9))

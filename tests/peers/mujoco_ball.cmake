@@ -1,5 +1,5 @@
-# MuJoCo's run of the ball drop against rbhd (README "Real peers"): compare must find MuJoCo's
-# impact, date it off rbhd's by a fraction of a step or a few, and measure its penetration.
+# MuJoCo's run of the ball drop against rbhd (docs/peers.md §2, the MuJoCo walkthrough): compare must
+# find MuJoCo's impact, date it off rbhd's by a fraction of a step or a few, and measure its penetration.
 # cmake -DRBHD=… -DMUJOCO=… -DDIR=… -P mujoco_ball.cmake
 execute_process(COMMAND ${RBHD} scenarios export ${DIR} RESULT_VARIABLE rc OUTPUT_QUIET)
 if(NOT rc EQUAL 0)

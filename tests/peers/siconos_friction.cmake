@@ -1,4 +1,4 @@
-# Siconos's runs against rbhd (README "Real peers"): the event-driven scheme with rbhd's scleronomous
+# Siconos's runs against rbhd (docs/peers.md §4): the event-driven scheme with rbhd's scleronomous
 # relations dates both impacts of the tilted bar at rounding level; Moreau–Jean with a FrictionContact
 # finds the block's slip-to-stick on the incline within one step after rbhd's, with contact forces that
 # pass compare's checks; the event-driven scheme

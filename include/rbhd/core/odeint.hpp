@@ -21,7 +21,7 @@ template <> struct extract_value_type<rbhd::mp100, void> { using type = rbhd::mp
 
 namespace rbhd::detail {
 
-/// The integration tolerance of an execution when the caller gives none (see README, "Event times"):
+/// The integration tolerance of an execution when the caller gives none (docs/accuracy.md §2):
 /// 4.5ε in double (the tightest at which Dormand–Prince converges there) and about 1,800ε in mp50 and
 /// mp100 (where the extrapolation still uses its high columns), so the event times carry the
 /// arithmetic's error and not the integration's.
