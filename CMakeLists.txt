@@ -91,7 +91,7 @@ set_target_properties(rbhd_cli PROPERTIES OUTPUT_NAME rbhd)
 # Start-up (docs/platform.md §10): the dynamic loader looks each of the C++ library's own ~1,800 symbol
 # references up in the order of DT_NEEDED, and the link would name libsimdjson first; naming the C++
 # library (the compiler's first implicit library: stdc++, or c++ for libc++) ahead of it saves each of
-# those lookups a visit to libsimdjson (75,000 of the 2.65 million instructions of `rbhd check`).
+# those lookups a visit to libsimdjson (measured in docs/performance.md §7).
 set(rbhd_cxx_library "")
 if(CMAKE_CXX_IMPLICIT_LINK_LIBRARIES)
   list(GET CMAKE_CXX_IMPLICIT_LINK_LIBRARIES 0 rbhd_cxx_library)
@@ -128,7 +128,7 @@ target_link_libraries(rbhd_battery PRIVATE rbhd_io CLI11::CLI11)
 target_compile_options(rbhd_battery PRIVATE ${RBHD_WARNINGS})
 
 # Real peers (optional, built when the Debian packages are found): drivers that run scenarios of the
-# suite in another simulator and write candidate CSVs for `rbhd compare` (README "Real peers").
+# suite in another simulator and write candidate CSVs for `rbhd compare` (docs/peers.md §4).
 # libmujoco-dev 2.2: found by its header and library, not its CMake package, whose imported target
 # names /usr/include/libqhull_r (libqhull-dev, which it does not depend on) and fails generation.
 find_path(RBHD_MUJOCO_INCLUDE mujoco/mujoco.h)
@@ -160,7 +160,7 @@ if(RBHD_SICONOS_INCLUDE AND RBHD_SICONOS_KERNEL AND RBHD_SICONOS_NUMERICS)
   target_compile_options(rbhd_siconos PRIVATE ${RBHD_WARNINGS})
 endif()
 
-# The chapter walkthrough (README's main command).
+# The chapter walkthrough (the README's first command).
 add_executable(chapter_walkthrough examples/01_chapter_walkthrough.cpp)
 target_link_libraries(chapter_walkthrough PRIVATE rbhd)
 target_compile_options(chapter_walkthrough PRIVATE ${RBHD_WARNINGS})

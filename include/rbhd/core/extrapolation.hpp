@@ -11,12 +11,12 @@
 //
 // Why not Boost.Odeint's bulirsch_stoer_dense_out: its columns stop at 8 (order 16). At mp100's
 // default tolerance 1e-97 order 16 needs steps of about 10⁻⁵ of a period (error ∝ (ωh)¹⁷ / Π n_j²),
-// and runs at 1e-80 and below did not finish in 30 minutes; 16 columns (order 32) take steps of about
-// 10⁻² of a period. The limit on the columns is rounding: the extrapolation weights' sum L_j grows
+// far too many for runs at 1e-80 and below; 16 columns (order 32) take steps of about 10⁻² of a
+// period. The limit on the columns is rounding: the extrapolation weights' sum L_j grows
 // with j (6·10⁴ at 16 columns). So the tableau extrapolates increments from the step's start (their
 // rounding is ε h|ẋ|, not ε|x|), and a column is used only while L_j ε |increment| stays below a
-// quarter of the tolerance (`trial`). With increments but before that rule, 20 to 32 columns took
-// fewer steps at 1e-97 but missed the tolerance by 80 to 5,000 times (measured on x'' = −x − x³).
+// quarter of the tolerance (`trial`): more columns without that rule take fewer steps but miss the
+// tolerance, their rounding above it (both measured in docs/performance.md §7).
 //
 // Dense output: the state at t inside the last step is one more extrapolated step from the step's
 // start to t with the columns of the accepted step. Its error is that of the same method over a

@@ -25,8 +25,8 @@ struct is_byte_container_imp<C, true> : boost::false_type {};
 }  // namespace boost::multiprecision::detail
 
 // docs/platform.md pitfall 9: Boost.Math fills its table of factorials for every multiprecision type
-// it is instantiated for before main (parsing 100 decimal strings per type: 2.4 million instructions,
-// most of a short run's start-up). The table is a function-local static, initialised on first use and
+// it is instantiated for before main, parsing 100 decimal strings per type in every run, however short
+// (measured in docs/performance.md §7). The table is a function-local static, initialised on first use and
 // thread-safe in C++11, so the eager initialiser is left out for the two floating scalars.
 namespace boost::math {
 #define RBHD_LAZY_FACTORIALS(T)                   \
@@ -39,8 +39,8 @@ RBHD_LAZY_FACTORIALS(boost::multiprecision::cpp_bin_float_100)
 }  // namespace boost::math
 
 // docs/platform.md pitfall 10: the same for Boost.Math's constants (pi, e, …): each one a floating scalar
-// is instantiated for is parsed from its decimal string before main (about 87,000 instructions and a
-// dozen pages of code, in every run). The value is again a function-local static (get_from_string,
+// is instantiated for is parsed from its decimal string before main, in every run (measured in
+// docs/performance.md §7). The value is again a function-local static (get_from_string,
 // get_from_compute), initialised on first use and thread-safely, so the eager initialisers are left out.
 namespace boost::math::constants::detail {
 #define RBHD_LAZY_CONSTANTS(T)                                                 \

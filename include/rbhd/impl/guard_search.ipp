@@ -82,8 +82,9 @@ template <class S> GuardResult<S> guard_by_search(const Snapshot<S>& x, Mode I, 
 }
 
 template <class S> GuardResult<S> guard(const Snapshot<S>& x, Mode I, int max_trend_order) {
-  // Few candidates are cheaper to try than to search (README, "Guards that scale": a box on one
-  // corner, 10 candidates, 1.3 ms enumerated and 7.3 ms searched in rational).
+  // Few candidates are cheaper to try than to search: the search solves an LP at each node of its
+  // tree, and for a handful of candidates those cost more than one LP per candidate (the threshold's
+  // measurement: docs/performance.md §7).
   const Mode scope = impact(x) ? scope_iv(x) : scope_fa(x);
   const bool few = detail::candidate_count(x.constraints(), scope, x.sliding, 16) <= 16;
   return few ? guard_by_enumeration(x, I, max_trend_order) : guard_by_search(x, I, max_trend_order);

@@ -47,7 +47,7 @@ class Oracle {
 
 /// A JSON value as the oracle writes it (answer_text, `rbhd query`): nlohmann::json::dump's layout,
 /// with doubles as the shortest text that reads back to them (std::to_chars) — dump's own digits
-/// except where its Grisu2 gives a longer or less close string (about 0.1% of doubles).
+/// except where its Grisu2 gives a longer or less close string (docs/performance.md §1, §7).
 std::string json_text(const nlohmann::json& value);
 
 /// Whether an error code means "this query could not be answered" (exit code 1) rather than a usage
