@@ -5,8 +5,10 @@ project(rbhd VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+# An unset build type is Release: optimised, what a user building the library or `rbhd` expects
+# (docs/architecture.md §5). A multi-config generator chooses per build and is left alone.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (default Release)" FORCE)
 endif()
 
 option(RBHD_WERROR "Treat warnings in project code as errors (CI turns it on; off for users: docs/platform.md §6)" OFF)
