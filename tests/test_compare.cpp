@@ -76,8 +76,9 @@ TEST(Compare, OwnCsvAgreesAtRoundingLevel) {
 // change of its contact set, {L,Lt} → {L,Lt,R,Rt}. compare matches that one event to both reference
 // events, marked unresolved, instead of two missing and one extra; every other impact is matched exactly.
 // Each impact is at θ = 0, where the other corner's gap is 0 too, separating: R joins at the limit, not at
-// the 12th impact's row, where its gap reads +0.0 on this tree (−8.9e-16 at 48a29d1); read as a join
-// there, the limit merged into the 12th impact (src/compare/events.cpp skips such rows).
+// the 12th impact's row, where its gap reads +0.0 (−8.9e-16 before the compensated stepper of
+// 2026-12-19); read as a join there, the limit merged into the 12th impact (src/compare/events.cpp skips
+// such rows).
 TEST(Compare, ImpactsCloserThanTheRowsAreOneUnresolvedEvent) {
   Oracle o(load_model(model_path("rocking_block.json")));
   const json req = {{"mode", {"L", "Lt"}}, {"q", {0, 0.5 * std::sin(0.1) + std::cos(0.1), 0.1}}, {"qd", {0, 0, 0}}, {"until", 3},
