@@ -12,6 +12,7 @@
   template bool is_symmetric_positive_definite<S>(const Mat<S>&);                                   \
   template Mat<S> inverse<S>(const Mat<S>&);                                                        \
   template Mat<S> spd_inverse<S>(const Mat<S>&);                                                    \
+  template Mat<S> inverse_terms<S>(const Mat<S>&);                                                  \
   template class LinearSystem<S>;                                                                   \
   template class PolyhedralModel<S>;                                                                \
   template Mat<S> detail::checked_mass_inverse<S>(const Mat<S>&, const Vec<S>&);                    \
@@ -39,6 +40,7 @@
                                                                    const Mat<S>&, const Vec<S>&);   \
   template FlowJet<S> flow_jet<S>(const Snapshot<S>&, const ContactSystem<S>&, int);                \
   template Mat<S> detail::force_directions<S>(const Snapshot<S>&, const ContactSystem<S>&, const Mat<S>&); \
+  template Mat<S> detail::force_direction_terms<S>(const Snapshot<S>&, const ContactSystem<S>&, const Mat<S>&); \
   template void detail::solve_forces<S>(ContactSystem<S>&, const Mat<S>&, const Vec<S>&, const Vec<S>&, const Mat<S>&); \
   template ModeSet<S> modes<S>(const PolyhedralModel<S>&);                                          \
   template ModeSet<S> modes_by_enumeration<S>(const PolyhedralModel<S>&);                           \

@@ -38,7 +38,7 @@ target_compile_options(rbhd_properties_search PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_properties_search DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=100 seed=20261213")
 
-add_executable(rbhd_io_tests test_io.cpp test_units.cpp fuzz_io.cpp test_simulate_models.cpp test_trend.cpp test_guard_search.cpp
+add_executable(rbhd_io_tests test_io.cpp test_units.cpp test_escalation.cpp fuzz_io.cpp test_simulate_models.cpp test_trend.cpp test_guard_search.cpp
   test_points.cpp test_drawing.cpp test_figure.cpp test_validation.cpp)
 target_link_libraries(rbhd_io_tests PRIVATE rbhd_testing rbhd_io rapidcheck rapidcheck_gtest)
 target_compile_definitions(rbhd_io_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
@@ -69,6 +69,11 @@ rbhd_csv_compare_test(ball ball.json "--mode {} --q 0,1 --qd 1,0 --until 2")
 rbhd_csv_compare_test(chapter chapter.json "--mode {} --q 0,0 --qd 1,0 --u 0,-10 --until 4" "--u 0,-10")
 rbhd_csv_compare_test(rocking_block rocking_block.json "--mode L,Lt --q 0,1.0449208736014398,0.1 --qd 0,0,0 --until 3")
 rbhd_csv_compare_test(rocking_block_zeno_continue rocking_block.json "--mode L,Lt --q 0,1.0449208736014398,0.1 --qd 0,0,0 --until 3 --zeno continue")
+
+# Every relative link and anchor of README.md, docs/ and proofs/ resolves.
+if(Python_Interpreter_FOUND)
+  add_test(NAME docs_links COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_doc_links.py)
+endif()
 
 # The walkthrough runs as a test, and the packaging test builds a consumer of the installed tree.
 add_test(NAME walkthrough COMMAND chapter_walkthrough)

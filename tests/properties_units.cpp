@@ -1,7 +1,6 @@
 // Every decision is the same in any units (docs/conventions.md §8, proofs/scale_invariance.md): a
 // random polyhedral system (frictionless, planar and spatial friction), its masses multiplied by
-// α ∈ 10^[−15, 15] and its lengths by β ∈ 10^[−9, 9] (frictional impacts and spatial friction:
-// not yet, below) (each coordinate a length, × β, or an angle, × 1;
+// α ∈ 10^[−15, 15] and its lengths by β ∈ 10^[−9, 9] (each coordinate a length, × β, or an angle, × 1;
 // time unchanged), is asked in double and answers as the original does in rational — the same case,
 // scope, admissible modes and slips, outlet, domain and mass-matrix test — with the motion (qd⁺, q̈) and
 // the force (P̂, λ) the original's in the new units, to a relative 1e-12.
@@ -127,12 +126,9 @@ void impact_in_units(rc::Gen<RandomSystem> g) {
 RC_GTEST_PROP(Units, FrictionlessGuardInAnyUnits, ()) { same_in_units(*random_system(2)); }
 RC_GTEST_PROP(Units, FrictionlessImpactInAnyUnits, ()) { impact_in_units(random_system(2)); }
 RC_GTEST_PROP(Units, PlanarFrictionGuardInAnyUnits, ()) { same_in_units(*random_friction_system(2)); }
-// Not yet true (issue 24's note): frictional impacts at masses × 1e-10, lengths × 1e-2 give no
-// admissible mode in double where rational has one; spatial friction at masses × 1e-10, lengths
-// × 1e-6 calls a unique motion not unique (the nullspace of A_J W carries rounding that its own
-// entries set the tolerance of). Run with --gtest_also_run_disabled_tests.
-RC_GTEST_PROP(Units, DISABLED_PlanarFrictionImpactInAnyUnits, ()) { impact_in_units(random_friction_system(2)); }
-RC_GTEST_PROP(Units, DISABLED_SpatialFrictionGuardInAnyUnits, ()) { same_in_units(*random_spatial_friction_system()); }
+RC_GTEST_PROP(Units, PlanarFrictionImpactInAnyUnits, ()) { impact_in_units(random_friction_system(2)); }
+RC_GTEST_PROP(Units, SpatialFrictionGuardInAnyUnits, ()) { same_in_units(*random_spatial_friction_system()); }
+RC_GTEST_PROP(Units, SpatialFrictionImpactInAnyUnits, ()) { impact_in_units(random_spatial_friction_system()); }
 
 }  // namespace
 }  // namespace rbhd::testing

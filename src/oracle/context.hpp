@@ -68,10 +68,15 @@ struct Context {
   State<S> state(const R& r, const Mdl& model, Mode I, const Input<S>& in, std::optional<Snapped<S>>& snapped) const {
     const bool asked = r.flag("snap", false);
     RBHD_THROW_UNLESS(asked || !r.has("snap_distance"), "usage", "\"snap_distance\" needs \"snap\": true");
-    State<S> x = state<S>(r);
-    if (!asked) return x;
+    if (!asked) return state<S>(r);
+    return snapped_state(r, model, I, in, snapped);
+  }
+  /// The request's state snapped into D_I whether or not it asks (an answer asked again in a wider
+  /// scalar, oracle/op_state.cpp): with its "snap_distance" if it gives one.
+  template <class S, class R, class Mdl>
+  State<S> snapped_state(const R& r, const Mdl& model, Mode I, const Input<S>& in, std::optional<Snapped<S>>& snapped) const {
     const S rho = r.has("snap_distance") ? r.template scalar<S>("snap_distance") : default_snap_distance<S>();
-    snapped = snap(model, I, x, in, rho);
+    snapped = snap(model, I, state<S>(r), in, rho);
     return snapped->x;
   }
   template <class S, class R> Input<S> input(const R& r) const {

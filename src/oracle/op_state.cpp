@@ -3,6 +3,8 @@
 // A request with several bad fields is answered with the first error in the order each op reads
 // them: the mode(s) and slip, then t and u, then q and qd.
 #include "oracle/context.hpp"
+#include "rbhd/hybrid/answer_cast.hpp"
+#include "rbhd/solve/conditioning.hpp"
 
 namespace rbhd::oracle {
 
@@ -100,7 +102,7 @@ template <class S, class R, class W> void reset_op(Context& c, const R& r, W& w)
 /// The guard's answer; "impulse"/"qd_plus" in the impulsive case, "lambda"/"qdd" otherwise.
 template <class S, class W>
 void write_guard(W& w, const Names& n, const GuardResult<S>& g, const GuardExplanation<S>* e = nullptr,
-                 const std::optional<Snapped<S>>& snapped = std::nullopt) {
+                 const std::optional<Snapped<S>>& snapped = std::nullopt, std::string_view escalated = {}) {
   const bool iv = g.kind == Case::impulsive;
   w.begin_object();
   w.key("admissible"), w.begin_array();
@@ -133,6 +135,7 @@ void write_guard(W& w, const Names& n, const GuardResult<S>& g, const GuardExpla
     w.end_array();
   }
   w.key("case"), w.string(iv ? "impulsive" : "non-impulsive");
+  if (!escalated.empty()) w.key("escalated"), w.string(escalated);
   w.key("in_domain"), w.boolean(true);
   w.key("next"), w.begin_array();
   for (Mode J : g.next) names(w, J);
@@ -160,23 +163,48 @@ void write_guard(W& w, const Names& n, const GuardResult<S>& g, const GuardExpla
   w.end_object();
 }
 
+/// The guard at the request's state in scalar S, explained when asked (rbhd/hybrid/explain.hpp; the
+/// answer is then the enumeration's, which is the guard's: tests/properties_guard.cpp).
+template <class S, class R>
+std::pair<GuardResult<S>, std::optional<GuardExplanation<S>>> guard_at(Context& c, const R& r, Mode I, int order, bool snap,
+                                                                        std::optional<Snapped<S>>& snapped) {
+  return c.with_model<S>([&](const auto& model) -> std::pair<GuardResult<S>, std::optional<GuardExplanation<S>>> {
+    const Input<S> in = c.input<S>(r);
+    const Snapshot<S> x = snapshot(model, snap ? c.snapped_state<S>(r, model, I, in, snapped) : c.state<S>(r, model, I, in, snapped), in);
+    if (!r.flag("explain", false)) return {guard(x, I, order), std::nullopt};
+    GuardExplanation<S> e = explain_guard(x, I, order);
+    return {e.result, std::move(e)};
+  });
+}
+
 template <class S, class R, class W> void guard_op(Context& c, const R& r, W& w) {
   const Mode I = r.mode(c.spec.K, "mode");
-  // "explain": every candidate of the scope with its conditions (rbhd/hybrid/explain.hpp); the
-  // answer is then the enumeration's, which is the guard's (tests/properties_guard.cpp).
-  const bool explain = r.flag("explain", false);
-  std::optional<GuardExplanation<S>> e;
+  // "max_trend_order": 0 … 64 (default 6, rbhd/hybrid/trend.hpp); errors are reported in the order
+  // the fields are read here: max_trend_order, t, u, q, qd.
+  const int order = r.has("max_trend_order") ? r.integer_in("max_trend_order", 0, 64) : default_trend_order;
   std::optional<Snapped<S>> snapped;
-  const auto g = c.with_model<S>([&](const auto& model) {
-    // "max_trend_order": 0 … 64 (default 6, rbhd/hybrid/trend.hpp); errors are reported in the order
-    // the fields are read here: max_trend_order, t, u, q, qd.
-    const int order = r.has("max_trend_order") ? r.integer_in("max_trend_order", 0, 64) : default_trend_order;
-    const Input<S> in = c.input<S>(r);
-    const Snapshot<S> x = snapshot(model, c.state<S>(r, model, I, in, snapped), in);
-    if (!explain) return guard(x, I, order);
-    e = explain_guard(x, I, order);
-    return e->result;
-  });
+  ConditioningRecord record;
+  auto [g, e] = guard_at<S>(c, r, I, order, false, snapped);
+  if constexpr (std::is_same_v<S, double>) {
+    // Decided through an elimination whose growth made double's margin coarse: asked again in mp50
+    // at the request's own decimals, snapped into D_I as a state typed in double needs
+    // (docs/protocol.md §4.14); where mp50 cannot take that state either, no scalar decided it.
+    if (record.worst() > coarse_growth) {
+      std::optional<Snapped<mp50>> moved;
+      std::pair<GuardResult<mp50>, std::optional<GuardExplanation<mp50>>> wide;
+      try {
+        wide = guard_at<mp50>(c, r, I, order, true, moved);
+      } catch (const Error& error) {
+        if (error.code() != "state_not_in_domain") throw;
+        throw Error("undecided", "guard: double decided it through an elimination that grew by " + rbhd::to_string<double>(record.worst()) +
+                                     " (its margin that many times 2^10 eps), and mp50 cannot take the state: " + error.what());
+      }
+      g = cast_answer<double>(wide.first);
+      if (wide.second) e = cast_answer<double>(*wide.second);
+      if (moved) snapped = Snapped<double>{{vec_cast<double>(moved->x.q), vec_cast<double>(moved->x.qd)}, static_cast<double>(moved->distance)};
+      return write_guard(w, c.names, g, e ? &*e : nullptr, snapped, "mp50");
+    }
+  }
   write_guard(w, c.names, g, e ? &*e : nullptr, snapped);
 }
 

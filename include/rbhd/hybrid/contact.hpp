@@ -53,7 +53,8 @@ template <class S> struct ContactSystem {
   AffineSolution<S> force;        ///< the solution set of A_J W x = target − A_J base
   bool motion_unique = true;      ///< W · ker = 0 (always for frictionless or sticking modes)
   S force_scale = S(0);           ///< size of the terms forming the force (Tolerance scale)
-  Mat<S> W_terms;                 ///< |M⁻¹||B_J|: the size of the terms of W, entry by entry
+  Mat<S> B_terms;                 ///< |A_Jᵀ| + μ_i |A_iᵀ| per sliding row: the size of the terms of B_J
+  Mat<S> W_terms;                 ///< |M⁻¹| B_terms: the size of the terms of W, entry by entry
   Vec<S> motion_terms;            ///< per coordinate, the size of the terms forming the motion (a
                                   ///< vector: coordinates have units of their own, docs/conventions.md §8)
 
@@ -85,12 +86,17 @@ template <class S, int R, int C> Eigen::Matrix<S, R, C> abs_values(const Eigen::
 /// B_J of docs/conventions.md §4 for the rows and slip of `s`, from a constraint matrix A (|K| × n): A_Jᵀ, less
 /// μ_i s_i A_iᵀ in the column of α(i) for each sliding row i.
 template <class S> Mat<S> force_directions(const Snapshot<S>& x, const ContactSystem<S>& s, const Mat<S>& A);
+/// The size of the terms of each entry of force_directions: |A_Jᵀ|, plus μ_i |A_iᵀ| for each sliding
+/// row (an entry of B_J that cancels to rounding is zero against these, not against itself).
+template <class S> Mat<S> force_direction_terms(const Snapshot<S>& x, const ContactSystem<S>& s, const Mat<S>& A);
 /// Solves A_J (base + W x) = target for the force set of `s` (whose W, base and target are set) and
 /// sets its tolerance scales from the sizes of the terms that formed base and target: |qd⁻| or
 /// |M⁻¹| |f|, and |target|, for contact_system; the Taylor coefficients of a flow's jet
 /// (rbhd/hybrid/trend.hpp) are solved with the same matrix and this same rule. The motion's terms
-/// per unit force are |M⁻¹| |B| (`abs_Minv` = |M⁻¹|), not |W|: a W entry that cancels to rounding
-/// noise must not set its own tolerance (docs/conventions.md §8).
+/// per unit force are |M⁻¹| B_terms (`abs_Minv`: the terms of M⁻¹, inverse_terms), not |W|: a W entry that cancels to rounding
+/// noise must not set its own tolerance (docs/conventions.md §8). For the same reason the entries of
+/// A_J W and of the right-hand side are zero against their terms before they are solved: a singular
+/// A_J W whose zero is rounding noise is singular (Units.SpatialFrictionGuardInAnyUnits).
 template <class S>
 void solve_forces(ContactSystem<S>& s, const Mat<S>& AJ, const Vec<S>& base_terms, const Vec<S>& target_terms, const Mat<S>& abs_Minv);
 }  // namespace detail

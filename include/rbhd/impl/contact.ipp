@@ -16,19 +16,42 @@ template <class S> Mat<S> force_directions(const Snapshot<S>& x, const ContactSy
   return B;
 }
 
+template <class S> Mat<S> force_direction_terms(const Snapshot<S>& x, const ContactSystem<S>& s, const Mat<S>& A) {
+  const ConstraintSet& K = x.constraints();
+  Mat<S> B = abs_values(Mat<S>(rows_of<S>(A, s.rows).transpose()));
+  for (const auto& [i, sign] : s.slip) {
+    Eigen::Index col = 0;
+    while (s.rows[static_cast<std::size_t>(col)] != K.alpha(i)) ++col;
+    B.col(col) += abs_value(S(x.mu[static_cast<Eigen::Index>(i)])) * abs_values(Vec<S>(A.row(static_cast<Eigen::Index>(i)).transpose()));
+  }
+  return B;
+}
+
 template <class S>
 void solve_forces(ContactSystem<S>& s, const Mat<S>& AJ, const Vec<S>& base_terms, const Vec<S>& target_terms, const Mat<S>& abs_Minv) {
-  const Mat<S> AW = AJ * s.W;
-  s.force = solve_affine<S>(AW, s.target - AJ * s.base);
+  s.W_terms = abs_Minv * s.B_terms;
+  Mat<S> AW = AJ * s.W;
+  Vec<S> b = s.target - AJ * s.base;
+  const Mat<S> absAJ = abs_values(AJ), AW_terms = absAJ * s.W_terms;
+  if constexpr (!ScalarTraits<S>::is_exact) {  // rounding noise is zero against its terms (docs/conventions.md §8)
+    const Vec<S> b_terms = absAJ * base_terms + target_terms;
+    for (Eigen::Index i = 0; i < AW.rows(); ++i) {
+      for (Eigen::Index j = 0; j < AW.cols(); ++j)
+        if (Tolerance<S>::is_zero(AW(i, j), AW_terms(i, j))) AW(i, j) = S(0);
+      if (Tolerance<S>::is_zero(b[i], b_terms[i])) b[i] = S(0);
+    }
+  }
+  s.force = solve_affine<S>(AW, b);
   // Tolerance scales: the right-hand side's terms Σ_j |A_rj| base_terms_j + target_terms_r, divided
-  // by the size of A_J W, bound the force's terms; the motion's terms are base_terms + |M⁻¹||B| · force.
+  // by the size of the terms of A_J W (not of A_J W itself, which may cancel to zero: a force that
+  // does not move its own row), bound the force's terms; the motion's terms are base_terms +
+  // |M⁻¹| B_terms · force.
   S rhs_terms(0);
   for (Eigen::Index r = 0; r < AJ.rows(); ++r)
     rhs_terms = std::max<S>(rhs_terms, S(dot_scale<S>(AJ.row(r).transpose(), base_terms) + target_terms[r]));
-  const S w = max_abs<S>(AW);
+  const S w = max_abs<S>(AW_terms);
   s.force_scale = std::max<S>(s.force.consistent ? max_abs<S>(Mat<S>(s.force.particular)) : S(0),
                               w == S(0) ? rhs_terms : S(rhs_terms / w));
-  s.W_terms = abs_Minv * abs_values(s.B);
   const Mat<S>& W_terms = s.W_terms;
   s.motion_terms = base_terms + W_terms * Vec<S>::Constant(s.B.cols(), s.force_scale);
   s.motion_unique = true;
@@ -56,8 +79,9 @@ template <class S> ContactSystem<S> contact_system(const Snapshot<S>& x, Mode J,
   const auto m = static_cast<Eigen::Index>(s.rows.size());
   s.AJ = detail::rows_of<S>(x.A, s.rows);
   s.B = detail::force_directions(x, s, x.A);
+  s.B_terms = detail::force_direction_terms(x, s, x.A);
   s.W = x.Minv * s.B;
-  const Mat<S> abs_Minv = detail::abs_values(x.Minv);
+  const Mat<S> abs_Minv = inverse_terms<S>(x.Minv);
   Vec<S> base_terms;
   if (c == Case::non_impulsive) {
     s.base = x.Minv * x.f;

@@ -104,8 +104,9 @@ std::optional<Candidate<S>> decide_candidate(const Snapshot<S>& x, GuardResult<S
   c.motion_unique = sys.motion_unique;
   c.force_unique = sys.force.unique();
   c.margin = lp.smallest_inequality(y);
-  // Invariant: a candidate admitted at order 0 meets its inequalities (exactly in rational).
-  RBHD_ASSERT(!w || !c.margin || !(*lp.relative_margin(y) < -Tolerance<S>::relative()));
+  // Invariant: a candidate admitted at order 0 meets its inequalities (exactly in rational), to the
+  // tolerance of the tableau that found it (its growth, LinearSystem::solve).
+  RBHD_ASSERT(!w || !c.margin || !(*lp.relative_margin(y) < -Tolerance<S>::relative() * w->growth));
   return c;
 }
 

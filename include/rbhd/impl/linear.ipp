@@ -136,6 +136,21 @@ template <class S> Mat<S> spd_inverse(const Mat<S>& M) {
   return T.rightCols(n);
 }
 
+template <class S> Mat<S> inverse_terms(const Mat<S>& Minv) {
+  const Eigen::Index n = Minv.rows();
+  Mat<S> T(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if constexpr (ScalarTraits<S>::is_exact) {
+        T(i, j) = abs_value(S(Minv(i, j)));
+      } else {
+        using std::sqrt;
+        T(i, j) = std::max<S>(abs_value(S(Minv(i, j))), S(sqrt(S(abs_value(S(Minv(i, i))) * abs_value(S(Minv(j, j)))))));
+      }
+    }
+  return T;
+}
+
 template <class S> Mat<S> inverse(const Mat<S>& M) {
   RBHD_DEMAND(M.rows() == M.cols());
   const Eigen::Index n = M.rows();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "rbhd/core/error.hpp"
+#include "rbhd/solve/conditioning.hpp"
 #include "rbhd/solve/lp.hpp"
 
 namespace rbhd {
@@ -240,6 +241,7 @@ template <class S> std::optional<Feasible<S>> LinearSystem<S>::solve_tableau() c
   for (Eigen::Index j = real_cols; j < nc; ++j) cost[j] = S(1);
   tab.set_objective(cost);
   RBHD_DEMAND(tab.optimise(nc));
+  if constexpr (!ScalarTraits<S>::is_exact) ConditioningRecord::note(static_cast<double>(S(tab.scale() / scale)));
   if (!Tolerance<S>::is_zero(tab.objective_value(), tab.scale())) return std::nullopt;
   // Drive artificials out of the basis where a real column can replace them.
   for (Eigen::Index i = 0; i < tab.rows(); ++i) {
@@ -256,9 +258,10 @@ template <class S> std::optional<Feasible<S>> LinearSystem<S>::solve_tableau() c
     cost[t_col] = S(-1);
     tab.set_objective(cost);
     RBHD_DEMAND(tab.optimise(real_cols));  // bounded: t ≤ 1
+    if constexpr (!ScalarTraits<S>::is_exact) ConditioningRecord::note(static_cast<double>(S(tab.scale() / scale)));
   }
   const Vec<S> y = tab.solution();
-  Feasible<S> f{y.head(n_) - y.segment(n_, n_), strict ? S(y[t_col]) : S(1)};
+  Feasible<S> f{y.head(n_) - y.segment(n_, n_), strict ? S(y[t_col]) : S(1), S(tab.scale() / scale)};
   if (strict && !(f.slack > Tolerance<S>::absolute(tab.scale()))) return std::nullopt;
   if constexpr (ScalarTraits<S>::is_exact) {  // the witness meets every row exactly
     for (const auto& r : rows_) {

@@ -14,7 +14,7 @@ template <class S> FlowJet<S> flow_jet(const Snapshot<S>& x, const ContactSystem
   std::vector<Vec<S>> motion_terms;
   FlowJet<S> jet;
   ModelJet<S> along;
-  const Mat<S> absMinv = detail::abs_values(x.Minv);
+  const Mat<S> absMinv = inverse_terms<S>(x.Minv);
   for (int p = 0; p <= order; ++p) {
     along = x.along(x.t, x.u, q, v);  // M_j, f_j to order p and A_j to order p + 1 are exact
     RBHD_DEMAND(along.A.size() == static_cast<std::size_t>(p) + 2);

@@ -38,6 +38,13 @@ template <class S> bool is_symmetric_positive_definite(const Mat<S>& M);
 /// magnitude pivots would choose rows by their units.
 template <class S> Mat<S> spd_inverse(const Mat<S>& M);
 
+/// The size of the terms of each entry of an SPD inverse M⁻¹, for zero tests of what is computed from it
+/// (docs/conventions.md §8): √(M⁻¹_ii M⁻¹_jj), the bound Cauchy–Schwarz gives |M⁻¹_ij| in M⁻¹'s own
+/// metric, which a change of units scales as it scales M⁻¹_ij. |M⁻¹_ij| itself is no size for an entry
+/// that cancels to rounding noise (an exact zero of M⁻¹ computed in double, Units.FrictionlessImpactInAnyUnits).
+/// In an exact scalar, |M⁻¹| (no sqrt, and no rounding to measure).
+template <class S> Mat<S> inverse_terms(const Mat<S>& Minv);
+
 /// M⁻¹ for an invertible M (the caller has checked it); throws singular_constraints otherwise.
 template <class S> Mat<S> inverse(const Mat<S>& M);
 

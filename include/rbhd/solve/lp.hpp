@@ -18,6 +18,7 @@ namespace rbhd {
 template <class S> struct Feasible {
   Vec<S> x;  ///< a witness
   S slack;   ///< t*: the common margin of the strict rows at x (1 when there are none)
+  S growth = S(1);  ///< how far the tableau's entries grew above the rows' size: x meets the rows to 2¹⁰ε times it
 };
 
 template <class S> class LinearSystem {
