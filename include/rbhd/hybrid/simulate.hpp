@@ -3,10 +3,18 @@
 //
 // The method, one file each under rbhd/hybrid/simulate/:
 //  - execution.hpp   the loop: integrate an arc, stop at its first event, settle the transitions there;
+//  - run.hpp         the run so far (its point and record) and how it stops;
+//  - mode_flow.hpp   the flow F_I of an arc's mode and slip: q̈, λ, the watches at a state;
+//  - arc.hpp         one arc: steps, pieces, the first crossing, the drift projection;
 //  - watch.hpp       the watched functions of an arc (impact, liftoff, stick_to_slip, slip_to_stick);
 //  - locate.hpp      their crossings on a step's dense output, grazing dips included;
-//  - projection.hpp  the state kept on the manifold of the current mode (a_I = 0, A_I qd = 0);
+//  - refine.hpp      ill-conditioned roots asked again, and the root of one query (arc_root);
+//  - event.hpp       the state at an event: simultaneous gaps snapped, a force event's look-ahead;
+//  - chain.hpp       the transitions at one instant: guard G, reset R, until the mode stays;
+//  - impacts.hpp     the impact instants read for Zeno;
 //  - zeno.hpp        accumulating impacts: a bracket of t∞, and the limit to continue from;
+//  - projection.hpp  the state kept on the manifold of the current mode (a_I = 0, A_I qd = 0);
+//  - output.hpp      the trajectory's samples and the progress reports;
 //  - rbhd/core/odeint.hpp  the steppers (Dormand–Prince 5(4) in double, extrapolation in mp50/mp100).
 //
 // Tolerance policy (docs/conventions.md §6): the start state is a user's input and is checked strictly (D_I0 with
@@ -182,9 +190,9 @@ template <class W> InputFunction<W> widened(const InputFunction<double>& u) {
   return [u](const W& t) { return Vec<W>(u(static_cast<double>(t)).template cast<W>()); };
 }
 
-/// The refinement's tolerance in W: 1e-24, eight digits beyond a double's. Measured on the slender block's
-/// 12 impacts (proofs/simulate_method.md (j)): 1e-30 gives the same doubles in 1.7 times the time, 1e-20
-/// moves the 12th impact by 5e-16.
+/// The refinement's tolerance in W: 1e-24, eight digits beyond a double's. A tighter one costs time and
+/// rounds to the same doubles; a looser one moves the last digits of late impacts (proofs/simulate_method.md
+/// (j), "Cost").
 template <class W> W refinement_tolerance() { return W(1e-24); }
 /// Steps a refinement may take before it gives up and the root found stays (a few dozen are usual).
 inline constexpr std::size_t refinement_max_steps = 20'000;
