@@ -73,7 +73,7 @@ if(RBHD_CHECKED)
 endif()
 
 # Model files, the JSON-lines oracle and the command line `rbhd` (docs/model-format.md, docs/protocol.md).
-add_library(rbhd_io src/model_file.cpp src/oracle/oracle.cpp src/oracle/codec_read.cpp src/oracle/codec_write.cpp
+add_library(rbhd_io src/model_file.cpp src/oracle/operations.cpp src/oracle/oracle.cpp src/oracle/codec_read.cpp src/oracle/codec_write.cpp
   src/oracle/op_modes.cpp src/oracle/op_state.cpp src/oracle/op_simulate.cpp src/oracle/op_compare.cpp src/model_check.cpp
   src/model_constraints.cpp src/model_drawing.cpp src/plot.cpp src/svg.cpp src/svg_parts.cpp src/svg_bodies.cpp src/figure.cpp src/svg_figure.cpp src/simulate_expression.cpp
   src/compare/candidate.cpp src/compare/dense.cpp src/compare/events.cpp src/compare/compare.cpp src/compare/compare_svg.cpp)

@@ -5,6 +5,7 @@
 
 #include "rbhd/core/error.hpp"
 #include "rbhd/io/expression_model.hpp"
+#include "rbhd/io/operations.hpp"
 
 #include <boost/multiprecision/cpp_int.hpp>
 
@@ -169,7 +170,7 @@ json figure(Oracle& oracle, const json& request) {
   std::sort(dirs.begin(), dirs.end(), before);
   dirs.erase(std::unique(dirs.begin(), dirs.end(), same), dirs.end());
 
-  json base{{"op", "guard"}, {"scalar", "rational"}, {"mode", request["mode"]}, {"q", request["q"]}, {"max_trend_order", 0}};
+  json base{{"op", operation(Op::guard).name}, {"scalar", "rational"}, {"mode", request["mode"]}, {"q", request["q"]}, {"max_trend_order", 0}};
   if (request.contains("t")) base["t"] = request["t"];
   json answers = json::array();
   const auto ask = [&](const Dir& d) {  // the index of the guard's answer at the plane's point apex + d

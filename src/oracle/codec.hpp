@@ -18,6 +18,7 @@
 
 #include "rbhd/io/answer_writer.hpp"
 #include "rbhd/io/model_file.hpp"
+#include "rbhd/io/operations.hpp"
 #include "rbhd/model/model.hpp"
 
 #include <array>
@@ -187,35 +188,45 @@ template <class W> void slips(W& w, const Names& n, const Slip& s) {
 
 // ---- reading ------------------------------------------------------------------------------------
 
-/// A request as a nlohmann::json object: the general way, whose errors are the answers.
+/// A request as a nlohmann::json object: the general way, whose errors are the answers. Every
+/// accessor first demands that its key is a field of the request's op in the registry
+/// (rbhd/io/operations.hpp): a field an op reads but does not declare, which the field check would
+/// refuse in every request, is a failed invariant (std::logic_error, internal_error), not a field
+/// silently never read.
 class JsonRequest {
  public:
-  explicit JsonRequest(const json& r) : r_(r) {}
-  bool has(const char* key) const { return r_.contains(key); }
+  JsonRequest(const json& r, const Operation& op) : r_(r), op_(op) {}
+  bool has(const char* key) const { return r_.contains(declared(key)); }
   /// An array of constraint names (not_a_mode, unknown_constraint).
   Mode mode(const ConstraintSet& K, const char* key) const;
   /// An array of `size` numbers or strings; zeros if optional and absent (dimension_mismatch, not_a_number).
   template <class S> Vec<S> vector(const char* key, Eigen::Index size, bool optional) const;
   /// A number or a string (not_a_number); the key must be present.
-  template <class S> S scalar(const char* key) const { return parse_scalar<S>(text_of(r_[key], key)); }
+  template <class S> S scalar(const char* key) const { return parse_scalar<S>(text_of(r_[declared(key)], key)); }
   /// {name: ±1} over tangential constraints; empty if absent (slip_required).
   Slip slip(const ConstraintSet& K) const;
   /// An integer in [lo, hi] (usage otherwise); the key must be present.
   int integer_in(const char* key, int lo, int hi) const;
   /// json's own conversions (a type error is a parse_error answer).
-  int to_int(const char* key) const { return r_[key].get<int>(); }
-  std::size_t to_size(const char* key) const { return r_[key].get<std::size_t>(); }
-  bool flag(const char* key, bool otherwise) const { return r_.value(key, otherwise); }
-  std::string text(const char* key, const std::string& otherwise) const { return r_.value(key, otherwise); }
-  /// The request itself (fields that are not flat: compare's "rows").
-  const json& raw() const { return r_; }
+  int to_int(const char* key) const { return r_[declared(key)].get<int>(); }
+  std::size_t to_size(const char* key) const { return r_[declared(key)].get<std::size_t>(); }
+  bool flag(const char* key, bool otherwise) const { return r_.value(declared(key), otherwise); }
+  std::string text(const char* key, const std::string& otherwise) const { return r_.value(declared(key), otherwise); }
+  /// A field as it is (one that is not flat: compare's "rows"); nullptr if absent.
+  const json* field(const char* key) const {
+    const auto it = r_.find(declared(key));
+    return it == r_.end() ? nullptr : &*it;
+  }
   /// Calls f(key) for every field of the request.
   template <class F> void for_each_key(F&& f) const {
     for (const auto& item : r_.items()) f(std::string_view(item.key()));
   }
 
  private:
+  /// `key`, if the op reads it (the registry); std::logic_error otherwise.
+  const char* declared(const char* key) const;
   const json& r_;
+  const Operation& op_;
 };
 
 /// A request line read by simdjson On-Demand (see the top of this file).

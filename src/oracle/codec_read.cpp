@@ -11,8 +11,15 @@ namespace rbhd::oracle {
 
 // ---- the general way -----------------------------------------------------------------------------
 
+const char* JsonRequest::declared(const char* key) const {
+  if (!op_.reads(key))
+    throw std::logic_error("rbhd internal invariant violated: op " + std::string(op_.name) + " reads the field \"" + key +
+                           "\", which its entry in the registry of operations (src/oracle/operations.cpp) does not declare");
+  return key;
+}
+
 Mode JsonRequest::mode(const ConstraintSet& K, const char* key) const {
-  RBHD_THROW_UNLESS(r_.contains(key), "not_a_mode", "the request needs \"" << key << "\", an array of constraint names");
+  RBHD_THROW_UNLESS(r_.contains(declared(key)), "not_a_mode", "the request needs \"" << key << "\", an array of constraint names");
   const json& a = r_[key];
   RBHD_THROW_UNLESS(a.is_array(), "not_a_mode", "\"" << key << "\" must be an array of constraint names");
   for (const auto& x : a) RBHD_THROW_UNLESS(x.is_string(), "not_a_mode", "\"" << key << "\" must hold constraint names");
@@ -22,7 +29,7 @@ Mode JsonRequest::mode(const ConstraintSet& K, const char* key) const {
 }
 
 template <class S> Vec<S> JsonRequest::vector(const char* key, Eigen::Index size, bool optional) const {
-  if (!r_.contains(key)) {
+  if (!r_.contains(declared(key))) {
     RBHD_THROW_UNLESS(optional, "dimension_mismatch", "the request needs \"" << key << "\" with " << size << " entries");
     return Vec<S>::Zero(size);
   }
@@ -50,7 +57,7 @@ template <class S> Vec<S> JsonRequest::vector(const char* key, Eigen::Index size
 
 Slip JsonRequest::slip(const ConstraintSet& K) const {
   Slip s;
-  if (!r_.contains("slip")) return s;
+  if (!r_.contains(declared("slip"))) return s;
   RBHD_THROW_UNLESS(r_["slip"].is_object(), "slip_required", "\"slip\" must be an object {name: ±1}");
   for (const auto& [name, value] : r_["slip"].items()) {
     RBHD_THROW_UNLESS(value.is_number_integer() && (value.get<int>() == 1 || value.get<int>() == -1), "slip_required",
@@ -63,7 +70,7 @@ Slip JsonRequest::slip(const ConstraintSet& K) const {
 }
 
 int JsonRequest::integer_in(const char* key, int lo, int hi) const {
-  const json& v = r_[key];
+  const json& v = r_[declared(key)];
   RBHD_THROW_UNLESS(v.is_number_integer() && v.get<long long>() >= lo && v.get<long long>() <= hi, "usage",
                     key << " must be an integer from " << lo << " to " << hi << ", not " << json_text(v));
   return v.get<int>();

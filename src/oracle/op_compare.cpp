@@ -29,16 +29,18 @@ json error_json(const StateError& e, const std::vector<std::string>& coordinates
 }
 
 /// The candidate of a request: "csv": path, or "rows": [[…]] with "columns" (default t, q_…, qd_…).
-CandidateTrajectory candidate(const ModelSpec& spec, const json& r) {
-  RBHD_THROW_UNLESS(r.contains("csv") != r.contains("rows"), "usage", "compare needs \"csv\" (a file) or \"rows\", one of them");
-  if (r.contains("csv")) {
-    RBHD_THROW_UNLESS(r["csv"].is_string(), "parse_error", "compare: \"csv\" is the path of a CSV file");
-    return read_candidate_csv(spec, r["csv"].get<std::string>());
+CandidateTrajectory candidate(const ModelSpec& spec, const JsonRequest& r) {
+  const json* csv = r.field("csv");
+  const json* rows = r.field("rows");
+  RBHD_THROW_UNLESS((csv == nullptr) != (rows == nullptr), "usage", "compare needs \"csv\" (a file) or \"rows\", one of them");
+  if (csv) {
+    RBHD_THROW_UNLESS(csv->is_string(), "parse_error", "compare: \"csv\" is the path of a CSV file");
+    return read_candidate_csv(spec, csv->get<std::string>());
   }
   std::vector<std::string> header;
-  if (r.contains("columns")) {
-    RBHD_THROW_UNLESS(r["columns"].is_array(), "parse_error", "compare: \"columns\" is an array of column names");
-    for (const auto& c : r["columns"]) {
+  if (const json* columns = r.field("columns")) {
+    RBHD_THROW_UNLESS(columns->is_array(), "parse_error", "compare: \"columns\" is an array of column names");
+    for (const auto& c : *columns) {
       RBHD_THROW_UNLESS(c.is_string(), "parse_error", "compare: \"columns\" holds names (strings)");
       header.push_back(c.get<std::string>());
     }
@@ -47,18 +49,18 @@ CandidateTrajectory candidate(const ModelSpec& spec, const json& r) {
     for (const auto& c : spec.coordinates) header.push_back("q_" + c);
     for (const auto& c : spec.coordinates) header.push_back("qd_" + c);
   }
-  RBHD_THROW_UNLESS(r["rows"].is_array(), "parse_error", "compare: \"rows\" is an array of rows (arrays of numbers)");
-  std::vector<std::vector<std::string>> rows;
+  RBHD_THROW_UNLESS(rows->is_array(), "parse_error", "compare: \"rows\" is an array of rows (arrays of numbers)");
+  std::vector<std::vector<std::string>> cells_of_rows;
   std::vector<std::string> where;
-  for (std::size_t i = 0; i < r["rows"].size(); ++i) {
-    const json& row = r["rows"][i];
+  for (std::size_t i = 0; i < rows->size(); ++i) {
+    const json& row = (*rows)[i];
     RBHD_THROW_UNLESS(row.is_array(), "parse_error", "compare: rows[" << i << "] is not an array");
     std::vector<std::string> cells;
     for (const auto& x : row) cells.push_back(x.is_null() ? std::string() : x.is_string() ? x.get<std::string>() : x.dump());
-    rows.push_back(std::move(cells));
+    cells_of_rows.push_back(std::move(cells));
     where.push_back("rows[" + std::to_string(i) + "]");
   }
-  return candidate_from_cells(spec, header, rows, "rows", where);
+  return candidate_from_cells(spec, header, cells_of_rows, "rows", where);
 }
 
 double number_or(const JsonRequest& r, const char* key, double otherwise) { return r.has(key) ? r.scalar<double>(key) : otherwise; }
@@ -152,7 +154,7 @@ template <class S> void compare_op(Context& c, const JsonRequest& r, AnswerWrite
   if constexpr (!std::is_same_v<S, double>) {
     throw Error("not_supported", "compare runs its reference in double (the candidate's digits are doubles): use scalar double");
   } else {
-    const CandidateTrajectory cand = candidate(c.spec, r.raw());
+    const CandidateTrajectory cand = candidate(c.spec, r);
     CompareOptions o;
     if (r.has("mode")) o.mode = r.mode(c.spec.K, "mode");
     o.gap_tol = number_or(r, "gap_tol", o.gap_tol);
@@ -162,7 +164,7 @@ template <class S> void compare_op(Context& c, const JsonRequest& r, AnswerWrite
     // The input u(t): the candidate's own (its u_ columns), else the request's constant u.
     RBHD_THROW_UNLESS(cand.u.empty() || !r.has("u"), "usage",
                       "compare: the candidate gives its input per row (u_ columns); \"u\" (--u) is not used with it");
-    const Vec<double> u0 = c.input<double>(r).u;
+    const Vec<double> u0 = r.vector<double>("u", c.spec.p(), true);  // constant; compare reads no "t"
     const std::shared_ptr<const CandidateTrajectory> given =
         cand.u.empty() ? nullptr : std::make_shared<const CandidateTrajectory>(cand);
     const InputFunction<double> u_of = [u0, given](const double& t) { return given ? candidate_input(*given, t) : u0; };

@@ -26,7 +26,7 @@ template <class S, class R, class W> void modes_op(Context& c, std::string_view 
     w.end_object();
   };
   w.begin_object();
-  if (op == "modes") {
+  if (op == operation(Op::modes).name) {
     w.key("count"), w.unsigned_integer(list.size());
     w.key("exact"), w.boolean(exact && exact->exact);
     w.key("excluded"), w.begin_array();
@@ -48,7 +48,7 @@ template <class S, class R, class W> void modes_op(Context& c, std::string_view 
       }
     }
     w.end_array();
-    w.key("modes"), w.begin_array();
+    w.key(op), w.begin_array();  // a set-valued op's answer lists its set under the op's name (rbhd/io/operations.hpp)
     if (exact)
       for (const auto& x : exact->modes) mode(x.mode, x.q);
     else
@@ -60,7 +60,7 @@ template <class S, class R, class W> void modes_op(Context& c, std::string_view 
     w.key("count"), w.unsigned_integer(G.size());
     w.key("exact"), w.boolean(exact && exact->exact);
     w.key("scalar"), w.string(ScalarTraits<S>::name);
-    w.key("transitions"), w.begin_array();
+    w.key(op), w.begin_array();
     for (const auto& t : G) {
       w.begin_object();
       w.key("from"), names(w, t.from);
@@ -80,7 +80,7 @@ template <class S, class R, class W> void achievable_op(Context& c, const R& r, 
                     "and a pair it misses has no proof of absence)");
   if (c.spec.polyhedral()) {
     const Input<S> in = c.input<S>(r);
-    A = achievable(c.polyhedral<S>("achievable"), in, why);
+    A = achievable(c.polyhedral<S>(operation(Op::achievable).name), in, why);
   } else {  // a lower bound, by the guard at searched states (rbhd/hybrid/witness.hpp)
     const SearchedModes<double>& found = c.search();
     std::vector<Mode> list;
@@ -89,7 +89,7 @@ template <class S, class R, class W> void achievable_op(Context& c, const R& r, 
     A = search_achievable(*c.get<S>().expressions, found.modes, transitions(list), in);
   }
   w.begin_object();
-  w.key("achievable"), w.begin_array();
+  w.key(operation(Op::achievable).name), w.begin_array();
   for (const auto& t : A.transitions) {
     w.begin_object();
     w.key("case"), w.string(t.kind == Case::impulsive ? "impulsive" : "non-impulsive");

@@ -1,9 +1,11 @@
-// The oracle (rbhd/io/oracle.hpp): the dispatch of a request to its op and scalar, and the answer's
-// envelope ("ok", "id", errors). Reading and writing JSON is src/oracle/codec.hpp; each op is in
-// src/oracle/op_*.cpp, model validation in src/model_check.cpp.
+// The oracle (rbhd/io/oracle.hpp): the dispatch of a request to its op (by the registry,
+// rbhd/io/operations.hpp) and scalar, and the answer's envelope ("ok", "id", errors). Reading and
+// writing JSON is src/oracle/codec.hpp; each op is in src/oracle/op_*.cpp, model validation in
+// src/model_check.cpp.
 #include "rbhd/io/oracle.hpp"
 
 #include "oracle/context.hpp"
+#include "rbhd/io/operations.hpp"
 
 namespace rbhd {
 
@@ -31,67 +33,53 @@ const SearchedModes<double>& Context::search() {
 
 namespace {
 
-template <class S, class R, class W> void answer_op(Context& c, std::string_view op, const R& r, W& w) {
-  if (op == "modes" || op == "transitions") modes_op<S>(c, op, r, w);
-  else if (op == "achievable") achievable_op<S>(c, r, w);
-  else if (op == "domain") domain_op<S>(c, r, w);
-  else if (op == "flow") flow_op<S>(c, r, w);
-  else if (op == "reset") reset_op<S>(c, r, w);
-  else if (op == "guard") guard_op<S>(c, r, w);
-  else if (op == "simulate") simulate_op<S>(c, r, w);
-  else if (op == "check") check_op<S>(c.spec, w);
-  else if (op == "compare") {
-    if constexpr (std::is_same_v<R, JsonRequest>) compare_op<S>(c, r, w);
-    else throw NotFast();  // its rows are arrays of arrays: the JSON tree reads them
+template <class S, class R, class W> void answer_op(Context& c, const Operation& op, const R& r, W& w) {
+  switch (op.op) {
+    case Op::modes:
+    case Op::transitions: modes_op<S>(c, op.name, r, w); return;
+    case Op::achievable: achievable_op<S>(c, r, w); return;
+    case Op::domain: domain_op<S>(c, r, w); return;
+    case Op::flow: flow_op<S>(c, r, w); return;
+    case Op::reset: reset_op<S>(c, r, w); return;
+    case Op::guard: guard_op<S>(c, r, w); return;
+    case Op::simulate: simulate_op<S>(c, r, w); return;
+    case Op::check: check_op<S>(c.spec, w); return;
+    case Op::compare:
+      if constexpr (std::is_same_v<R, JsonRequest>) compare_op<S>(c, r, w);
+      else throw NotFast();  // its rows are arrays of arrays: the JSON tree reads them
+      return;
   }
 }
 
-/// The fields each op reads (docs/protocol.md §4), besides "op", "id" and "scalar" (unknown_op).
-std::string_view fields_of(std::string_view op) {
-  static const std::pair<std::string_view, std::string_view> fields[] = {
-      {"check", ""},
-      {"modes", "explain"},
-      {"transitions", ""},
-      {"achievable", "u t why"},
-      {"domain", "mode q qd explain snap snap_distance"},
-      {"flow", "mode q qd u t slip snap snap_distance"},
-      {"reset", "from to q qd slip explain u t snap snap_distance"},
-      {"guard", "mode q qd u t max_trend_order explain snap snap_distance"},
-      {"simulate", "mode q qd u t until tol max_step output_step samples max_events trajectory drift zeno_width zeno refine snap snap_distance"},
-      {"compare", "csv rows columns mode u gap_tol vel_tol tol trajectory"}};
-  for (const auto& [name, list] : fields)
-    if (name == op) return list;
-  throw Error("unknown_op", "unknown op '" + std::string(op) +
-                                "' (modes, transitions, achievable, domain, flow, reset, guard, simulate, check, compare)");
+/// The op of a request's "op" (unknown_op if the registry, rbhd/io/operations.hpp, has none).
+const Operation& operation_named(std::string_view name) {
+  if (const Operation* op = find_operation(name)) return *op;
+  throw Error("unknown_op", "unknown op '" + std::string(name) + "' (" + operation_names() + ")");
 }
 
-/// A field the op does not read is a usage error: a misspelt "uu" must not leave u at zero.
-template <class R> void check_fields(std::string_view op, const R& r) {
-  const std::string_view list = fields_of(op);
+/// A field the op does not read (its registry entry) is a usage error: a misspelt "uu" must not
+/// leave u at zero.
+template <class R> void check_fields(const Operation& op, const R& r) {
   r.for_each_key([&](std::string_view key) {
-    if (key == "op" || key == "id" || key == "scalar") return;
-    for (std::size_t at = 0; at <= list.size();) {
-      const std::size_t end = std::min(list.find(' ', at), list.size());
-      if (list.substr(at, end - at) == key) return;
-      at = end + 1;
-    }
+    for (const Field& f : envelope_fields())
+      if (f.name == key) return;
+    if (op.reads(key)) return;
     if constexpr (std::is_same_v<R, FastRequest>) throw NotFast();  // the general way words the error
-    std::string reads = "op, id, scalar";
-    if (!list.empty()) reads += ", ";
-    for (char c : list) c == ' ' ? reads += ", " : reads += c;
-    throw Error("usage", "unknown field \"" + std::string(key) + "\" for op " + std::string(op) + " (it reads: " + reads + ")");
+    std::string reads;
+    for (const Field& f : envelope_fields()) reads += (reads.empty() ? "" : ", ") + std::string(f.name);
+    for (const Field& f : op.fields) reads += ", " + std::string(f.name);
+    throw Error("usage", "unknown field \"" + std::string(key) + "\" for op " + std::string(op.name) + " (it reads: " + reads + ")");
   });
 }
 
 /// "auto" (the default): rational for the set-valued ops of a polyhedral model, which are then exact,
 /// double otherwise.
-std::string_view resolve(std::string_view scalar, std::string_view op, const ModelSpec& spec) {
+std::string_view resolve(std::string_view scalar, const Operation& op, const ModelSpec& spec) {
   if (scalar != "auto") return scalar;
-  const bool set_valued = op == "modes" || op == "transitions" || op == "achievable";
-  return set_valued && spec.polyhedral() ? "rational" : "double";
+  return op.set_valued && spec.polyhedral() ? "rational" : "double";
 }
 
-template <class R, class W> void answer_op(Context& c, std::string_view op, std::string_view requested, const R& r, W& w) {
+template <class R, class W> void answer_op(Context& c, const Operation& op, std::string_view requested, const R& r, W& w) {
   check_fields(op, r);
   const std::string_view scalar = resolve(requested, op, c.spec);
   if (scalar == "double") answer_op<double>(c, op, r, w);
@@ -122,9 +110,10 @@ void Oracle::write(const nlohmann::json& request, AnswerWriter& w) {
   try {
     RBHD_THROW_UNLESS(request.is_object(), "parse_error", "a request is a JSON object");
     RBHD_THROW_UNLESS(request.contains("op") && request["op"].is_string(), "unknown_op", "the request needs \"op\"");
-    const std::string op = request["op"].get<std::string>();
+    const std::string name = request["op"].get<std::string>();
     const std::string scalar = request.value("scalar", std::string("auto"));
-    oracle::answer_op(*impl_, op, scalar, oracle::JsonRequest(request), w);
+    const Operation& op = oracle::operation_named(name);
+    oracle::answer_op(*impl_, op, scalar, oracle::JsonRequest(request, op), w);
   } catch (const Error&) {
     throw;
   } catch (const json::exception& e) {
@@ -171,7 +160,7 @@ void Oracle::answer_text(const std::string& line, std::string& out) {
       oracle::TextWriter w(out, impl_->names);
       if (!r.id_text().empty()) w.add_top_level("id", r.id_text());
       w.add_top_level("ok", "true");
-      oracle::answer_op(*impl_, r.op(), r.scalar(), r, w);
+      oracle::answer_op(*impl_, oracle::operation_named(r.op()), r.scalar(), r, w);
       return;
     } catch (const oracle::NotFast&) {
       out.resize(start);
