@@ -114,7 +114,7 @@ TEST(InternalErrorOracle, AFailedAssertionInAStepIsTheErrorInternalError) {
   EXPECT_NE(a["error"]["message"].get<std::string>().find("rbhd internal invariant violated: events > 1000000000"), std::string::npos)
       << a["error"]["message"];
   // The command line's exit code for this answer (src/cli/main.cpp returns cli::exit_code).
-  EXPECT_EQ(cli::exit_code("simulate", a), 3);
+  EXPECT_EQ(cli::exit_code(Op::simulate, a), 3);
 }
 
 // rbhd query: the line's answer is the error object, and the next line is answered.
@@ -138,20 +138,20 @@ TEST(InternalErrorOracle, TheQueryStreamGoesOnAfterAnInternalError) {
 // The command line's exit codes (docs/protocol.md §6), as main returns them.
 TEST(InternalErrorCli, ExitCodes) {
   const auto error = [](const char* code) { return nlohmann::json{{"ok", false}, {"error", {{"code", code}, {"message", "m"}}}}; };
-  EXPECT_EQ(cli::exit_code("simulate", error("internal_error")), 3);
-  EXPECT_EQ(cli::exit_code("guard", error("internal_error")), 3);
-  EXPECT_EQ(cli::exit_code("guard", error("state_not_in_domain")), 1);
-  EXPECT_EQ(cli::exit_code("guard", error("usage")), 2);
-  EXPECT_EQ(cli::exit_code("modes", error("parse_error")), 2);
+  EXPECT_EQ(cli::exit_code(Op::simulate, error("internal_error")), 3);
+  EXPECT_EQ(cli::exit_code(Op::guard, error("internal_error")), 3);
+  EXPECT_EQ(cli::exit_code(Op::guard, error("state_not_in_domain")), 1);
+  EXPECT_EQ(cli::exit_code(Op::guard, error("usage")), 2);
+  EXPECT_EQ(cli::exit_code(Op::modes, error("parse_error")), 2);
   EXPECT_EQ(cli::error_exit_code("internal_error"), 3);
   EXPECT_EQ(cli::error_exit_code("not_supported"), 1);
   EXPECT_EQ(cli::error_exit_code("model_invalid"), 2);
-  EXPECT_EQ(cli::exit_code("simulate", nlohmann::json{{"ok", true}, {"status", "step_failure"}}), 1);
-  EXPECT_EQ(cli::exit_code("simulate", nlohmann::json{{"ok", true}, {"status", "instantaneous_cycle"}}), 1);
-  EXPECT_EQ(cli::exit_code("simulate", nlohmann::json{{"ok", true}, {"status", "zeno"}}), 0);
-  EXPECT_EQ(cli::exit_code("compare", nlohmann::json{{"ok", true}, {"verdict", "differs"}}), 1);
-  EXPECT_EQ(cli::exit_code("check", nlohmann::json{{"ok", true}, {"valid", false}}), 2);
-  EXPECT_EQ(cli::exit_code("guard", nlohmann::json{{"ok", true}}), 0);
+  EXPECT_EQ(cli::exit_code(Op::simulate, nlohmann::json{{"ok", true}, {"status", "step_failure"}}), 1);
+  EXPECT_EQ(cli::exit_code(Op::simulate, nlohmann::json{{"ok", true}, {"status", "instantaneous_cycle"}}), 1);
+  EXPECT_EQ(cli::exit_code(Op::simulate, nlohmann::json{{"ok", true}, {"status", "zeno"}}), 0);
+  EXPECT_EQ(cli::exit_code(Op::compare, nlohmann::json{{"ok", true}, {"verdict", "differs"}}), 1);
+  EXPECT_EQ(cli::exit_code(Op::check, nlohmann::json{{"ok", true}, {"valid", false}}), 2);
+  EXPECT_EQ(cli::exit_code(Op::guard, nlohmann::json{{"ok", true}}), 0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // chapter's notation (modes by label, each condition with its value and the equation it comes from).
 #include "cli/text.hpp"
 #include "rbhd/core/constraints.hpp"
+#include "rbhd/io/operations.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -51,24 +52,34 @@ void guard(std::ostream& o, const json& a, const ConstraintSet& K) {
 }  // namespace
 
 /// Prints the explanation fields of an answer of `op` (called after the answer's own text).
-void print_explanation(std::ostream& o, const std::string& op, const json& a, const ConstraintSet& K) {
-  if (op == "guard") {
-    guard(o, a, K);
-  } else if (op == "domain") {
-    o << "the conditions of (3):\n";
-    for (const auto& c : a["conditions"]) condition(o, c, "  ");
-  } else if (op == "reset") {
-    o << "preconditions:\n";
-    for (const auto& c : a["preconditions"]) condition(o, c, "  ");
-    if (a["in_guard"].get<bool>()) o << "the state is in the guard of this transition\n";
-    else o << "warning: " << a["warning"].get<std::string>() << "\n";
-  } else if (op == "modes") {
-    for (const auto& e : a["excluded"])
-      if (e.contains("sentence")) o << "  " << mode(K, e["normals"]) << " ∉ 𝒥: " << e["sentence"].get<std::string>() << "\n";
-  } else if (op == "achievable" && a.contains("not_achievable")) {
-    o << "not achievable (" << a["not_achievable"].size() << "):\n";
-    for (const auto& n : a["not_achievable"])
-      o << "  (" << mode(K, n["from"]) << "," << mode(K, n["to"]) << "): " << n["reason"].get<std::string>() << "\n";
+void print_explanation(std::ostream& o, Op op, const json& a, const ConstraintSet& K) {
+  switch (op) {
+    case Op::guard: guard(o, a, K); break;
+    case Op::domain:
+      o << "the conditions of (3):\n";
+      for (const auto& c : a["conditions"]) condition(o, c, "  ");
+      break;
+    case Op::reset:
+      o << "preconditions:\n";
+      for (const auto& c : a["preconditions"]) condition(o, c, "  ");
+      if (a["in_guard"].get<bool>()) o << "the state is in the guard of this transition\n";
+      else o << "warning: " << a["warning"].get<std::string>() << "\n";
+      break;
+    case Op::modes:
+      for (const auto& e : a["excluded"])
+        if (e.contains("sentence")) o << "  " << mode(K, e["normals"]) << " ∉ 𝒥: " << e["sentence"].get<std::string>() << "\n";
+      break;
+    case Op::achievable:
+      if (!a.contains("not_achievable")) break;
+      o << "not achievable (" << a["not_achievable"].size() << "):\n";
+      for (const auto& n : a["not_achievable"])
+        o << "  (" << mode(K, n["from"]) << "," << mode(K, n["to"]) << "): " << n["reason"].get<std::string>() << "\n";
+      break;
+    case Op::transitions:
+    case Op::flow:
+    case Op::simulate:
+    case Op::check:
+    case Op::compare: break;  // no explanation fields
   }
 }
 

@@ -3,6 +3,7 @@
 // people (the chapter's notation, src/cli/text.cpp) or, with --json, the JSON line.
 #include "cli/text.hpp"
 #include "rbhd/io/figure.hpp"
+#include "rbhd/io/operations.hpp"
 #include "rbhd/io/oracle.hpp"
 #include "rbhd/io/plot.hpp"
 
@@ -13,8 +14,10 @@
 #include <fstream>
 #include <unistd.h>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string_view>
+#include <vector>
 
 using json = nlohmann::json;
 
@@ -23,6 +26,35 @@ int run_scenarios(const std::string& action, const std::vector<std::string>& arg
 }
 
 namespace {
+
+using rbhd::Op;
+
+// The commands of the command line that are not ops (those are the registry's,
+// rbhd/io/operations.hpp), each listed by --help after the op named.
+constexpr std::string_view query = "query", figure = "figure", scenarios = "scenarios";
+struct Command {
+  std::string_view name;
+  const char* description;
+  Op after;
+};
+const Command own_commands[] = {
+    {query, "answers JSON-lines requests from stdin, one answer line per request line (docs/protocol.md §4).\n"
+            "  e.g. echo '{\"op\":\"modes\"}' | rbhd query examples/models/chapter.json", Op::check},
+    {figure, "for a planar polyhedral model: the plane of velocities qd⁻ (velocity) or of inputs u at rest (input) cut into "
+             "the cones where the guard (5) of mode I at q has one answer, which qd⁻ (u) go to which mode; exact, in "
+             "rational.\n  e.g. rbhd figure examples/models/chapter.json velocity --mode 0 --q -1,1 --svg corner.svg", Op::compare},
+    {scenarios, "the reference scenario suite (no model): list [--json], export DIR, check [NAME…]; check re-runs each and "
+                "exits 1 if one is not reproduced.\n  e.g. rbhd scenarios list", Op::compare}};
+
+/// "modes, transitions and achievable": the set-valued ops, for which "auto" may mean rational.
+std::string set_valued_ops() {
+  std::vector<std::string_view> names;
+  for (const rbhd::Operation& o : rbhd::operations())
+    if (o.set_valued) names.push_back(o.name);
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + std::string(names[i]);
+  return s;
+}
 
 json numbers(const std::string& s) {
   json a = json::array();
@@ -38,10 +70,11 @@ int run(int argc, char** argv) {
   std::vector<std::string> mode, from, to;
   std::vector<std::string> params;
   bool as_json = false, explain = false, why = false;
+  const std::string scalar_help =
+      "auto (default: rational for " + set_valued_ops() + " of a polyhedral model, double otherwise), double, mp50, mp100 or rational";
   const auto common = [&](CLI::App* c) {
     c->add_option("model", model_path, "model file (JSON)")->required();
-    c->add_option("--scalar", scalar, "auto (default: rational for modes, transitions and achievable of a polyhedral model, "
-                                      "double otherwise), double, mp50, mp100 or rational")
+    c->add_option("--scalar", scalar, scalar_help)
         ->check(CLI::IsMember({"auto", "double", "mp50", "mp100", "rational"}));
     c->add_option("--param", params, "override a parameter: name=value");
     c->add_flag("--json", as_json, "print the JSON-lines answer");
@@ -64,55 +97,52 @@ int run(int argc, char** argv) {
   // building all thirteen). Without one first (--help, a misspelt command or none), every command is
   // listed by name and description, which is all the top-level help shows, and set up in full only if
   // the line names it, since CLI11 may then select it (`rbhd --help check` prints check's help).
+  // The commands are the registry's ops (rbhd/io/operations.hpp), each followed by the commands of
+  // the command line alone that are listed after it.
   const std::string first = argc > 1 ? argv[1] : "";
-  static const char* const commands[] = {"modes", "transitions", "check", "query", "achievable", "domain", "flow", "guard",
-                                         "reset", "simulate", "compare", "scenarios", "figure"};
-  const bool known = std::find(std::begin(commands), std::end(commands), first) != std::end(commands);
-  const auto want = [&](const char* name) {
-    return known ? first == name : std::find(argv + 1, argv + argc, std::string_view(name)) != argv + argc;
+  bool known = false;
+  for (const rbhd::Operation& o : rbhd::operations()) known = known || first == o.name;
+  for (const Command& c : own_commands) known = known || first == c.name;
+  const auto want = [&](std::string_view name) {
+    return known ? first == name : std::find(argv + 1, argv + argc, name) != argv + argc;
   };
+  std::vector<std::pair<std::string_view, CLI::App*>> set_up;  // the commands set up in full
+  const auto add = [&](std::string_view name, const std::string& what) {
+    if (known && first != name) return;
+    CLI::App* c = app.add_subcommand(std::string(name), what);
+    if (want(name)) set_up.emplace_back(name, c);
+  };
+  for (const rbhd::Operation& o : rbhd::operations()) {
+    add(o.name, o.description());  // what it answers, with an example (docs/protocol.md §3)
+    for (const Command& c : own_commands)
+      if (c.after == o.op) add(c.name, c.description);
+  }
   // The subcommand to set up, or nullptr: not asked for, or only listed.
-  const auto command = [&](const char* name, const std::string& what) -> CLI::App* {
-    if (known && first != name) return nullptr;
-    CLI::App* c = app.add_subcommand(name, what);
-    return want(name) ? c : nullptr;
+  const auto command = [&](std::string_view name) -> CLI::App* {
+    for (const auto& [n, c] : set_up)
+      if (n == name) return c;
+    return nullptr;
   };
-  // What each command answers, with an example (docs/protocol.md §3).
-  const std::pair<const char*, const char*> whole[] = {
-      {"modes", "the modes 𝒥 (1): the sets of constraints that can be active at once, each with a witness q, and a "
-                "Farkas certificate for each excluded one.\n  e.g. rbhd modes examples/models/chapter.json"},
-      {"transitions", "Γ (2): the pairs of modes (I, J) with J ⊂ I or I ⊂ J.\n  e.g. rbhd transitions examples/models/chapter.json"},
-      {"check", "validates a model: M(q) symmetric positive definite at sample points, derived Jacobians; exit 2 if "
-                "invalid.\n  e.g. rbhd check examples/models/bar.json"},
-      {"query", "answers JSON-lines requests from stdin, one answer line per request line (docs/protocol.md §4).\n"
-                "  e.g. echo '{\"op\":\"modes\"}' | rbhd query examples/models/chapter.json"}};
-  for (const auto& [name, what] : whole)
-    if (auto* c = command(name, what)) common(c);
-  if (want("modes")) app.get_subcommand("modes")->add_flag("--explain", explain, "read each excluded set's Farkas certificate as a sentence");
-  if (auto* ach = command("achievable", "Γ̃: the transitions of Γ some state takes under the input u, each with a "
-                                     "witness state.\n  e.g. rbhd achievable examples/models/chapter.json --u 0,-10")) {
+  const auto op_command = [&](Op op) { return command(rbhd::operation(op).name); };
+  for (Op op : {Op::modes, Op::transitions, Op::check})
+    if (auto* c = op_command(op)) common(c);
+  if (auto* c = command(query)) common(c);
+  if (auto* c = op_command(Op::modes)) c->add_flag("--explain", explain, "read each excluded set's Farkas certificate as a sentence");
+  if (auto* ach = op_command(Op::achievable)) {
     common(ach), input(ach);
     ach->add_flag("--why", why, "for each pair of Γ outside Γ̃: the conditions no state meets, with their Farkas certificate");
   }
   const char* mode_help = "the mode: constraint names comma-separated (BL,BLt, or {BL,BLt}, which the shell passes as BL BLt), "
                           "{} for the empty mode; in the chapter's notation (one-character names) also 12 and 0";
-  const std::pair<const char*, const char*> at_state[] = {
-      {"domain", "whether (q, qd) is in the domain D_I (3), and each condition that fails.\n"
-                 "  e.g. rbhd domain examples/models/chapter.json --mode 1 --q 0,0 --qd 0,1"},
-      {"flow", "the flow F_I (4): q̈ and the contact forces λ of mode I at (q, qd) under u.\n"
-               "  e.g. rbhd flow examples/models/chapter.json --mode 1 --q 0,1 --qd 1,0 --u 0,10"},
-      {"guard", "the guard (5)-(8): the modes the state goes to from mode I, impulsive or not, with P̂ or λ.\n"
-                "  e.g. rbhd guard examples/models/chapter.json --mode 1 --q -1,1 --qd -5,0"}};
-  for (const auto& [name, what] : at_state) {
-    auto* c = command(name, what);
+  for (Op op : {Op::domain, Op::flow, Op::guard}) {
+    auto* c = op_command(op);
     if (!c) continue;
     common(c), state(c), c->add_option("--mode", mode, mode_help)->required();
-    if (std::string(name) != "domain") input(c);
-    if (std::string(name) != "flow")
+    if (op != Op::domain) input(c);
+    if (op != Op::flow)
       c->add_flag("--explain", explain, "every condition with its value and equation (guard: every candidate of the scope)");
   }
-  if (auto* rst = command("reset", "the reset R_{I,J} (9): the post-impact velocity qd⁺ and the impulse P̂ into mode "
-                                   "J.\n  e.g. rbhd reset examples/models/chapter.json --from 1 --to 4 --q -1,1 --qd -5,0")) {
+  if (auto* rst = op_command(Op::reset)) {
     common(rst), state(rst);
     rst->add_option("--from", from, std::string("the mode before the impact; ") + mode_help)->required();
     rst->add_option("--to", to, "the mode after it, as --from")->required();
@@ -122,9 +152,7 @@ int run(int argc, char** argv) {
   std::string until, tol, max_step, output_step, csv, svg, zeno;
   std::size_t max_events = 0;
   bool progress = false, no_refine = false;
-  if (auto* sim = command("simulate", "the hybrid execution from (mode, q, qd) until --until: its events, arcs and final "
-                                      "state.\n  e.g. rbhd simulate examples/models/chapter.json --mode {} --q 0,0 --qd 1,0 "
-                                      "--u 0,-10 --until 20")) {
+  if (auto* sim = op_command(Op::simulate)) {
     common(sim), state(sim), input(sim);
     sim->add_option("--mode", mode, std::string("the initial mode: ") + mode_help)->required();
     sim->add_option("--until", until, "final time")->required();
@@ -140,9 +168,7 @@ int run(int argc, char** argv) {
     sim->add_option("--svg", svg, "draw the execution to this SVG file");
   }
   std::string candidate, gap_tol, vel_tol, compare_tol;
-  if (auto* cmp = command("compare", "another simulator's trajectory (CSV) against rbhd's execution from its first state: "
-                                     "events matched, state error, penetration, energy; exit 1 if they differ.\n"
-                                     "  e.g. rbhd compare examples/models/ball.json ball.csv")) {
+  if (auto* cmp = op_command(Op::compare)) {
     common(cmp);
     cmp->add_option("candidate", candidate, "the candidate trajectory: CSV with columns t, q_<coordinate>…, qd_<coordinate>…")->required();
     cmp->add_option("--mode", mode, "the candidate's first mode (default: read from its first row); one word: BL,BLt")
@@ -154,10 +180,7 @@ int run(int argc, char** argv) {
     cmp->add_option("--svg", svg, "draw the reference and the candidate overlaid to this SVG file");
   }
   std::string figure_kind;
-  if (auto* fig = command("figure", "for a planar polyhedral model: the plane of velocities qd⁻ (velocity) or of inputs u at "
-                                    "rest (input) cut into the cones where the guard (5) of mode I at q has one answer, which "
-                                    "qd⁻ (u) go to which mode; exact, in rational.\n  e.g. rbhd figure examples/models/chapter.json "
-                                    "velocity --mode 0 --q -1,1 --svg corner.svg")) {
+  if (auto* fig = command(figure)) {
     fig->add_option("model", model_path, "model file (JSON)")->required();
     fig->add_option("kind", figure_kind, "velocity (the plane of qd⁻) or input (the plane of u, with qd = 0)")
         ->required()->check(CLI::IsMember({"velocity", "input"}));
@@ -171,8 +194,7 @@ int run(int argc, char** argv) {
   }
   std::string scenario_action;
   std::vector<std::string> scenario_args;
-  if (auto* scen = command("scenarios", "the reference scenario suite (no model): list [--json], export DIR, check [NAME…]; "
-                                       "check re-runs each and exits 1 if one is not reproduced.\n  e.g. rbhd scenarios list")) {
+  if (auto* scen = command(scenarios)) {
     scen->add_option("action", scenario_action, "list, export or check")->required()->check(CLI::IsMember({"list", "export", "check"}));
     scen->add_option("args", scenario_args, "export: the directory; check: scenario names (default all)");
     scen->add_flag("--json", as_json, "list as JSON");
@@ -182,8 +204,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // --help succeeds; every usage error is exit code 2
   }
-  const std::string op = app.get_subcommands().front()->get_name();
-  if (op == "scenarios") return rbhd::run_scenarios(scenario_action, scenario_args, as_json);
+  const std::string name = app.get_subcommands().front()->get_name();
+  if (name == scenarios) return rbhd::run_scenarios(scenario_action, scenario_args, as_json);
 
   std::map<std::string, std::string> overrides;
   for (const auto& p : params) {
@@ -201,7 +223,7 @@ int run(int argc, char** argv) {
     std::cerr << "rbhd: " << e.code() << ": " << e.what() << "\n";
     return 2;
   }
-  if (op == "query") {
+  if (name == query) {
     std::ios::sync_with_stdio(false);  // one answer line per request line, in order; a bad line never stops the stream
     std::cin.tie(nullptr);             // no flush before every read: answers are flushed when the input runs dry
     std::string line, answer;
@@ -215,7 +237,10 @@ int run(int argc, char** argv) {
     }
     return 0;
   }
-  json req{{"op", op}, {"scalar", scalar}};
+  // The op (none for figure, which asks the guard many times).
+  std::optional<Op> op;
+  if (const rbhd::Operation* o = rbhd::find_operation(name)) op = o->op;
+  json req{{"op", name}, {"scalar", scalar}};
   try {
     const rbhd::ConstraintSet& K = oracle->spec().K;
     const auto words = [](const std::vector<std::string>& w) {
@@ -238,7 +263,7 @@ int run(int argc, char** argv) {
   if (why) req["why"] = true;
   if (snap) req["snap"] = true;
   if (!snap_distance.empty()) req["snap_distance"] = snap_distance;
-  if (op == "simulate") {
+  if (op == Op::simulate) {
     req["until"] = until;
     if (!tol.empty()) req["tol"] = tol;
     if (!max_step.empty()) req["max_step"] = max_step;
@@ -254,13 +279,13 @@ int run(int argc, char** argv) {
     if (max_events > 0) req["max_events"] = max_events;
     if (!csv.empty() || !svg.empty()) req["trajectory"] = true;
   }
-  if (op == "compare") {
+  if (op == Op::compare) {
     req["csv"] = candidate;
     for (const auto& [key, value] : {std::pair{"gap_tol", gap_tol}, std::pair{"vel_tol", vel_tol}, std::pair{"tol", compare_tol}})
       if (!value.empty()) req[key] = value;
     if (!svg.empty()) req["trajectory"] = true;
   }
-  if (op == "figure") {
+  if (name == figure) {
     req["kind"] = figure_kind;
     json fig;
     try {
@@ -279,16 +304,16 @@ int run(int argc, char** argv) {
     }
     fig["ok"] = true;
     if (as_json) std::cout << fig.dump() << "\n";
-    else rbhd::cli::print_text(op, fig, oracle->spec().K, true);
+    else rbhd::cli::print_figure(fig, oracle->spec().K);
     return 0;
   }
-  if (op == "simulate" && (progress || isatty(STDERR_FILENO))) {
+  if (op == Op::simulate && (progress || isatty(STDERR_FILENO))) {
     oracle->on_progress([](const std::string& t, std::size_t events) {
       std::cerr << "rbhd simulate: t = " << t << ", " << events << " events so far\n";
     });
   }
   json a = oracle->answer(req);
-  if (op == "simulate" && a["ok"].get<bool>()) {
+  if (op == Op::simulate && a["ok"].get<bool>()) {
     for (const auto& [path, write] : {std::pair{csv, &rbhd::write_csv}, std::pair{svg, &rbhd::write_svg}}) {
       if (path.empty()) continue;
       std::ofstream file(path);
@@ -300,7 +325,7 @@ int run(int argc, char** argv) {
     }
     if (!as_json) a.erase("trajectory");
   }
-  if (op == "compare" && a["ok"].get<bool>() && !svg.empty()) {
+  if (op == Op::compare && a["ok"].get<bool>() && !svg.empty()) {
     std::ofstream file(svg);
     if (file) rbhd::write_compare_svg(file, a, oracle->spec());
     if (!file) {
@@ -309,19 +334,19 @@ int run(int argc, char** argv) {
     }
     if (!as_json) a.erase("trajectory");
   }
-  if (op == "compare" && a["ok"].get<bool>() && !as_json) {
+  if (op == Op::compare && a["ok"].get<bool>() && !as_json) {
     rbhd::print_compare(std::cout, a, oracle->spec().K);
     return a["verdict"] == "agrees" ? 0 : 1;
   }
   if (as_json) {
     std::cout << a.dump() << "\n";
   } else if (a["ok"].get<bool>()) {
-    rbhd::cli::print_text(op, a, oracle->spec().K, oracle->spec().polyhedral());
-    if (explain || why) rbhd::print_explanation(std::cout, op, a, oracle->spec().K);
+    rbhd::cli::print_text(*op, a, oracle->spec().K, oracle->spec().polyhedral());
+    if (explain || why) rbhd::print_explanation(std::cout, *op, a, oracle->spec().K);
   } else {
     std::cerr << "rbhd: " << a["error"]["code"].get<std::string>() << ": " << a["error"]["message"].get<std::string>() << "\n";
   }
-  return rbhd::cli::exit_code(op, a);
+  return rbhd::cli::exit_code(*op, a);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // reference scenario suite compiled into the command line (scenarios/*.json, made by
 // tools/make_scenarios.py, with the model files they use). `check` re-runs each scenario in double and
 // compares it with its stored answer (mp100) at the scenario's double tolerance.
+#include "rbhd/io/operations.hpp"
 #include "rbhd/io/oracle.hpp"
 
 #include <algorithm>
@@ -56,7 +57,7 @@ std::string check(const json& s, double& worst) {
   std::map<std::string, std::string> params;
   for (const auto& [k, v] : s["params"].items()) params[k] = v.get<std::string>();
   Oracle oracle(parse_model(std::string(model_text(s["model"].get<std::string>())), s["model"].get<std::string>(), params));
-  json req{{"op", "simulate"}, {"mode", s["mode"]}, {"q", s["q"]}, {"qd", s["qd"]}, {"until", s["until"]}};
+  json req{{"op", operation(Op::simulate).name}, {"mode", s["mode"]}, {"q", s["q"]}, {"qd", s["qd"]}, {"until", s["until"]}};
   if (!s["u"].empty()) req["u"] = s["u"];
   const json a = oracle.answer(req);
   if (!a["ok"].get<bool>()) return "error " + a["error"]["code"].get<std::string>() + ": " + a["error"]["message"].get<std::string>();

@@ -4,6 +4,7 @@
 
 #include "rbhd/core/constraints.hpp"
 #include "rbhd/core/error.hpp"
+#include "rbhd/io/operations.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -33,10 +34,12 @@ int error_exit_code(const std::string& code);
 /// The exit code of `op`'s answer `a` (docs/protocol.md §6): that of its error, if it is one; else 1
 /// for a simulate run that stopped on a failure (step_failure, instantaneous_cycle) and a compare
 /// whose verdict is not `agrees`, 2 for check of an invalid model, 0 otherwise.
-int exit_code(const std::string& op, const nlohmann::json& a);
+int exit_code(Op op, const nlohmann::json& a);
 
 /// The answer of `op` for people, in the chapter's notation.
-void print_text(const std::string& op, const nlohmann::json& a, const ConstraintSet& K, bool polyhedral);
+void print_text(Op op, const nlohmann::json& a, const ConstraintSet& K, bool polyhedral);
+/// `rbhd figure`'s answer for people (a command of the command line, not an op).
+void print_figure(const nlohmann::json& a, const ConstraintSet& K);
 
 }  // namespace rbhd::cli
 
@@ -44,5 +47,5 @@ namespace rbhd {
 /// `rbhd compare`'s report (src/cli/compare_text.cpp).
 void print_compare(std::ostream& o, const nlohmann::json& answer, const ConstraintSet& K);
 /// The explanation of an answer asked with --explain or --why (src/cli/explain_text.cpp).
-void print_explanation(std::ostream& o, const std::string& op, const nlohmann::json& answer, const ConstraintSet& K);
+void print_explanation(std::ostream& o, Op op, const nlohmann::json& answer, const ConstraintSet& K);
 }  // namespace rbhd
