@@ -75,10 +75,10 @@ json to_json(py::handle v, std::string_view field) {
                                  " is not a request value (numbers, str, Fraction, lists, dicts)");
 }
 
-json request(const char* op, std::initializer_list<std::pair<const char*, py::handle>> fields, const py::kwargs& options) {
+json request(std::string_view op, std::span<const std::pair<std::string_view, py::handle>> fields, const py::kwargs& options) {
   json r = json::object();
   r["op"] = op;
-  for (const auto& [name, v] : fields) r[name] = to_json(v, name);
+  for (const auto& [name, v] : fields) r[std::string(name)] = to_json(v, name);
   for (auto [k, v] : options) {
     const std::string name = py::str(k);
     RBHD_THROW_UNLESS(name != "op" && name != "id", "usage",

@@ -4,8 +4,8 @@
 
 #include <pybind11/pybind11.h>
 
-#include <initializer_list>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string_view>
 #include <utility>
 
@@ -19,7 +19,7 @@ nlohmann::json to_json(pybind11::handle v, std::string_view field);
 
 /// The request {"op": op, fields…, options…}: the method's positional fields, then its keywords.
 /// "op" and "id" are not keywords (usage): the method is the op, and the answer is the return value.
-nlohmann::json request(const char* op, std::initializer_list<std::pair<const char*, pybind11::handle>> fields,
+nlohmann::json request(std::string_view op, std::span<const std::pair<std::string_view, pybind11::handle>> fields,
                        const pybind11::kwargs& options);
 
 }  // namespace rbhd::python
