@@ -38,10 +38,13 @@ target_compile_options(rbhd_properties_search PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_properties_search DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=100 seed=20261213")
 
+# test_operations.cpp walks the registry of operations against the oracle, its request reader
+# (src/oracle/codec.hpp) and docs/protocol.md (read at test time from the source tree).
 add_executable(rbhd_io_tests test_io.cpp test_units.cpp fuzz_io.cpp test_simulate_models.cpp test_trend.cpp test_guard_search.cpp
-  test_points.cpp test_drawing.cpp test_figure.cpp test_validation.cpp)
+  test_points.cpp test_drawing.cpp test_figure.cpp test_validation.cpp test_operations.cpp)
 target_link_libraries(rbhd_io_tests PRIVATE rbhd_testing rbhd_io rapidcheck rapidcheck_gtest)
-target_compile_definitions(rbhd_io_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models")
+target_include_directories(rbhd_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(rbhd_io_tests PRIVATE RBHD_MODELS="${PROJECT_SOURCE_DIR}/examples/models" RBHD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(rbhd_io_tests PRIVATE ${RBHD_WARNINGS})
 gtest_discover_tests(rbhd_io_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=2000 seed=20261213")
@@ -202,7 +205,7 @@ rbhd_cli_test(guard_explain_double "guard ${chapter} --mode 1 --q 0,1 --qd -1,0 
 # are compiled instrumented into this executable (the linker then takes no copy of them from the
 # archives); the component and simulate instantiations come from the plain librbhd and librbhd_io (instrumenting them too is the full sanitizer build, docs/architecture.md §5). Bounded: 2000 cases each.
 if(NOT RBHD_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set(oracle_sources oracle/oracle.cpp oracle/codec_read.cpp oracle/codec_write.cpp oracle/op_modes.cpp oracle/op_state.cpp
+  set(oracle_sources oracle/operations.cpp oracle/oracle.cpp oracle/codec_read.cpp oracle/codec_write.cpp oracle/op_modes.cpp oracle/op_state.cpp
     oracle/op_simulate.cpp model_check.cpp)
   list(TRANSFORM oracle_sources PREPEND ${PROJECT_SOURCE_DIR}/src/)
   add_executable(rbhd_fuzz_asan fuzz_io.cpp
