@@ -175,6 +175,8 @@ rbhd_cli_test(check_param_zero_friction "check ${friction} --param mu=0" "-DSTDO
 # Without a command first, every command is listed (by name and description only, src/cli/main.cpp),
 # and one the line names is set up in full: `--help check` prints check's options.
 rbhd_cli_test(help "--help" "-DSTDOUT_MATCH=Subcommands:\n  modes .*\n  transitions .*\n  check .*\n  query .*\n  achievable .*\n  domain .*\n  flow .*\n  guard .*\n  reset .*\n  simulate .*\n  compare .*\n  figure .*\n  scenarios ")
+# Γ is (2): I ≠ J with I ∪ J a mode, not "J ⊂ I or I ⊂ J" (12 → 14 adds and removes at once).
+rbhd_cli_test(help_transitions_is_eq_2 "transitions --help" "-DSTDOUT_MATCH=Γ \\(2\\): the pairs of modes \\(I, J\\), I ≠ J, whose union I ∪ J is a mode")
 rbhd_cli_test(help_named "--help check" "-DSTDOUT_MATCH=Usage: .* check \\[OPTIONS\\] model\n.*  --scalar .*  --json ")
 # Boost.Math's constants are initialised on first use, not before main (docs/platform.md §10): pi read in
 # mp50 and mp100 must still be pi to every digit printed.

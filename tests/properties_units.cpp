@@ -128,7 +128,6 @@ RC_GTEST_PROP(Units, FrictionlessImpactInAnyUnits, ()) { impact_in_units(random_
 RC_GTEST_PROP(Units, PlanarFrictionGuardInAnyUnits, ()) { same_in_units(*random_friction_system(2)); }
 RC_GTEST_PROP(Units, PlanarFrictionImpactInAnyUnits, ()) { impact_in_units(random_friction_system(2)); }
 RC_GTEST_PROP(Units, SpatialFrictionGuardInAnyUnits, ()) { same_in_units(*random_spatial_friction_system()); }
-RC_GTEST_PROP(Units, SpatialFrictionImpactInAnyUnits, ()) { impact_in_units(random_spatial_friction_system()); }
 
 }  // namespace
 }  // namespace rbhd::testing

@@ -84,7 +84,7 @@ constexpr std::array<Operation, 10> table{{
      "the modes 𝒥 (1): the sets of constraints that can be active at once, each with a witness q, and a Farkas "
      "certificate for each excluded one.",
      "rbhd modes examples/models/chapter.json", "{modes, excluded, count, exact, scalar}", true, true, {}, modes_fields},
-    {Op::transitions, "transitions", "Γ (2): the pairs of modes (I, J) with J ⊂ I or I ⊂ J.",
+    {Op::transitions, "transitions", "Γ (2): the pairs of modes (I, J), I ≠ J, whose union I ∪ J is a mode (so 1 → 4 and 2 → 1, and 12 → 14 adds and removes at once).",
      "rbhd transitions examples/models/chapter.json", "{transitions, count, exact, scalar}", true, false, {}, {}},
     {Op::check, "check",
      "validates a model: M(q) symmetric positive definite at sample points, derived Jacobians; exit 2 if invalid.",

@@ -1,5 +1,6 @@
-// rbhd — the transitions Γ (chapter eq. 2): the pairs of modes a state can move between, J ⊂ I or
-// I ⊂ J with I ∪ J a mode. Which of them some state takes is achievable.hpp (Γ̃).
+// rbhd — the transitions Γ (chapter eq. 2): the pairs of modes (I, J), I ≠ J, whose union I ∪ J is a
+// mode — neither need contain the other (12 → 14 of the chapter). Which of them some state takes is
+// achievable.hpp (Γ̃).
 #pragma once
 
 #include "rbhd/core/constraints.hpp"
