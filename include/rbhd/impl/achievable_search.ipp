@@ -56,7 +56,8 @@ std::vector<Solvable<S>> solvable_combinations(const Snapshot<S>& x, Case c, Mod
     // The partial system in (qd, λ): motion qd + M⁻¹ B λ at an impact, M⁻¹ f + M⁻¹ B λ otherwise.
     const PartialMotion<S> pm{c == Case::impulsive ? Vec<S>(Vec<S>::Zero(n)) : Vec<S>(x.Minv * x.f),
                               c == Case::impulsive ? Mat<S>(Mat<S>::Identity(n, n)) : Mat<S>(Mat<S>::Zero(n, n)),
-                              Vec<S>::Zero(x.A.rows())};
+                              Vec<S>::Zero(x.A.rows()),
+                              c == Case::impulsive ? Vec<S>(Vec<S>::Zero(n)) : Vec<S>(inverse_terms<S>(x.Minv) * abs_values(x.f))};
     const auto feasible = [&](const std::vector<Choice>& choice) {
       NamedSystem<S> ns(0);
       ns.lp = partial_system(x, scope, choice, sigma, pm, true);

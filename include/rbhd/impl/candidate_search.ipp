@@ -6,6 +6,7 @@
 // The guard's motion is fixed by its state; Γ̃'s has the velocity among the variables (y below).
 
 #include "rbhd/hybrid/contact.hpp"
+#include "rbhd/solve/linear.hpp"
 
 #include <algorithm>
 #include <vector>
@@ -21,6 +22,7 @@ template <class S> struct PartialMotion {
   Vec<S> base;
   Mat<S> E;
   Vec<S> d;
+  Vec<S> base_terms;  ///< the size of the terms of each entry of base (|qd⁻|, or the terms of M⁻¹ f)
 };
 
 /// The partial system of `choice` (proofs/guard_search.md §1) in the variables (y, λ): forces λ of the
@@ -44,8 +46,9 @@ LinearSystem<S> partial_system(const Snapshot<S>& x, Mode scope, const std::vect
   for (auto i : (scope & K.tangentials()).indices())
     if (column[K.alpha(i)] >= 0 && (choice[i] == Choice::open || choice[i] == Choice::in)) add(i);
   const auto nv = static_cast<Eigen::Index>(var.size()), ny = pm.E.cols();
-  Mat<S> D(x.n(), nv);  // B: each force's direction
+  Mat<S> D(x.n(), nv), D_terms(x.n(), nv);  // B: each force's direction, and the size of its terms
   for (Eigen::Index v = 0; v < nv; ++v) D.col(v) = x.A.row(static_cast<Eigen::Index>(var[static_cast<std::size_t>(v)])).transpose();
+  D_terms = abs_values(D);
   if (coulomb)
     for (auto i : K.tangentials().indices()) {
       const Eigen::Index c = column[K.alpha(i)];
@@ -59,7 +62,9 @@ LinearSystem<S> partial_system(const Snapshot<S>& x, Mode scope, const std::vect
       } else if (choice[i] == Choice::slide_down) {
         s = -1;
       }
-      if (s != 0) D.col(c) -= x.mu[static_cast<Eigen::Index>(i)] * S(s) * x.A.row(static_cast<Eigen::Index>(i)).transpose();
+      if (s == 0) continue;
+      D.col(c) -= x.mu[static_cast<Eigen::Index>(i)] * S(s) * x.A.row(static_cast<Eigen::Index>(i)).transpose();
+      D_terms.col(c) += abs_value(S(x.mu[static_cast<Eigen::Index>(i)])) * abs_values(Vec<S>(x.A.row(static_cast<Eigen::Index>(i)).transpose()));
     }
   const Mat<S> MD = x.Minv * D;
   Mat<S> G(x.A.rows(), ny + nv);
@@ -70,10 +75,11 @@ LinearSystem<S> partial_system(const Snapshot<S>& x, Mode scope, const std::vect
   if constexpr (!ScalarTraits<S>::is_exact) {
     // Cancellations to rounding noise are zeros (docs/conventions.md §7), each entry against the size
     // of its own terms, so that the test does not depend on the units (§8).
+    // The terms of M⁻¹ D are those of M⁻¹ (inverse_terms) times D's, not |M⁻¹ D|, which may cancel.
     const Mat<S> absA = abs_values(x.A);
     const Mat<S> G_terms = absA * abs_values(pm.E);
-    const Mat<S> GF_terms = absA * abs_values(MD);
-    h_terms = absA * abs_values(pm.base) + abs_values(pm.d);
+    const Mat<S> GF_terms = absA * (inverse_terms<S>(x.Minv) * D_terms);
+    h_terms = absA * pm.base_terms + abs_values(pm.d);
     for (Eigen::Index i = 0; i < G.rows(); ++i) {
       for (Eigen::Index j = 0; j < G.cols(); ++j)
         if (Tolerance<S>::is_zero(G(i, j), j < ny ? G_terms(i, j) : GF_terms(i, j - ny))) G(i, j) = S(0);

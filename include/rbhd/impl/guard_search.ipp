@@ -26,7 +26,9 @@ template <class S> bool partial_feasible(const Snapshot<S>& x, const GuardResult
   Slip beside;
   for (auto i : K.tangentials().indices())
     if (!g.scope.contains(i) && g.scope.contains(K.alpha(i))) beside[i] = x.velocity_sign(i);
-  const PartialMotion<S> pm{g.kind == Case::impulsive ? x.qd : Vec<S>(x.Minv * x.f), Mat<S>(x.n(), 0), separation_offset(x, g.kind)};
+  const bool iv = g.kind == Case::impulsive;
+  const PartialMotion<S> pm{iv ? x.qd : Vec<S>(x.Minv * x.f), Mat<S>(x.n(), 0), separation_offset(x, g.kind),
+                            iv ? abs_values(x.qd) : Vec<S>(inverse_terms<S>(x.Minv) * abs_values(x.f))};
   return partial_system(x, g.scope, choice, beside, pm, strict).solve().has_value();
 }
 
