@@ -165,6 +165,25 @@ template <class S> std::optional<Feasible<S>> LinearSystem<S>::solve() const {
       Vec<S>& of = s != S(0) ? column : reached;  // columns that only homogeneous rows reach: by those
       for (Eigen::Index j = 0; j < n_; ++j) of[j] = std::max<S>(of[j], abs_value(S(eq.rows_.back().a[j])));
     }
+    // A column that only homogeneous rows reach (a friction force named only by its cone's rows)
+    // takes its scale from the columns those rows tie it to: its entry as large as the largest of
+    // theirs, so that the forces of one contact keep one unit (Units.SpatialFrictionGuardInAnyUnits).
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (Eigen::Index j = 0; j < n_; ++j) {
+        if (column[j] != S(0)) continue;
+        S best(0);
+        for (std::size_t i = 0; i < eq.rows_.size(); ++i) {
+          const Vec<S>& a = eq.rows_[i].a;
+          if (!homogeneous[i] || a[j] == S(0)) continue;
+          S tie(0);
+          for (Eigen::Index k = 0; k < n_; ++k)
+            if (column[k] != S(0)) tie = std::max<S>(tie, S(abs_value(S(a[k])) / column[k]));
+          if (tie != S(0)) best = std::max<S>(best, S(abs_value(S(a[j])) / tie));
+        }
+        if (best != S(0)) column[j] = best, changed = true;
+      }
+    }
     for (Eigen::Index j = 0; j < n_; ++j)
       if (column[j] == S(0)) column[j] = reached[j] == S(0) ? S(1) : reached[j];
     for (std::size_t i = 0; i < eq.rows_.size(); ++i) {
